@@ -1,0 +1,492 @@
+"""Finite beam models: M, K, F (2.20)–(2.21), C (3.5), C̃_k (2.25), P (3.7), (2.26).
+
+The translating clamped-free beam of §2.1.1 of [Thesis]_ truncated to n
+flexible modes.  With θ = (z, q_1, …, q_n) and the mode shapes normalised by
+(1/L)∫φ_i² dx = 1, the equations of motion are ρL (M θ̈ + K θ) = F f with
+
+    M = [[1, Φᵀ], [Φ, I]],  K = diag(0, ω_1², …, ω_n²),  F = (1, 0, …, 0)ᵀ,
+
+which :func:`derive_model_matrices` derives from the energies (2.5), (2.6)
+and the virtual work (2.8) with SymPy.  Note the factor ρL: the printed
+(2.20) is the model divided by the beam mass, so the transfer function (3.7)
+carries a gain 1/(ρL) (the "ρL b_n = a_n" of (3.8)).
+
+References
+----------
+.. [Thesis] ``shared/seeds/000_42def49a44f32580.txt``.
+"""
+from __future__ import annotations
+
+import functools
+import math
+from dataclasses import dataclass, replace
+from typing import Sequence
+
+import mpmath
+import numpy as np
+import sympy as sp
+
+from .modes import (
+    Phi, _check_mode_number, _check_positions, _check_positive, _kL_cached,
+    kL_float, mode_shape, mode_shape_mp,
+)
+
+__all__ = [
+    "Beam",
+    "BeamModel",
+    "derive_model_matrices",
+    "printed_model_matrices",
+    "FT",
+]
+
+FT = 0.3048
+"""One foot in metres."""
+
+
+@dataclass(frozen=True)
+class Beam:
+    """Uniform clamped-free beam translated at x = 0 (Fig. 2.1 of [Thesis]_).
+
+    Parameters
+    ----------
+    length : float
+        L > 0.
+    EI : float
+        Bending rigidity > 0.
+    rho : float
+        Mass per unit length > 0.
+    name : str
+        Label used in reports.
+    unit : str
+        Length unit of ``length`` and of sensor positions (informative).
+
+    Notes
+    -----
+    ω_i = k_i² (EI/ρ)^{1/2} (2.19) with k_i = (k_i L)/L.  Any consistent unit
+    system works; the preset :meth:`dissertation_3ft` is in feet and seconds.
+    """
+
+    length: float
+    EI: float
+    rho: float
+    name: str = "beam"
+    unit: str = "m"
+
+    def __post_init__(self) -> None:
+        for attr in ("length", "EI", "rho"):
+            object.__setattr__(self, attr, _check_positive(getattr(self, attr), attr))
+
+    @property
+    def mass(self) -> float:
+        """Total mass ρL."""
+        return self.rho * self.length
+
+    @property
+    def wave_coefficient(self) -> float:
+        """(EI/ρ)^{1/2}, the factor of (2.19)."""
+        return math.sqrt(self.EI / self.rho)
+
+    def omega(self, i: int) -> float:
+        """Modal frequency ω_i (rad per time unit), eq. (2.19)."""
+        i = _check_mode_number(i)
+        return float(_kL_cached(i, 20)[0]) ** 2 / self.length**2 * self.wave_coefficient
+
+    def omegas(self, n: int) -> np.ndarray:
+        """ω_1 … ω_n as a float64 array."""
+        return kL_float(n) ** 2 / self.length**2 * self.wave_coefficient
+
+    def omega_mp(self, i: int, digits: int = 30) -> mpmath.mpf:
+        """ω_i to ``digits`` digits (beam data taken as exact)."""
+        i = _check_mode_number(i)
+        with mpmath.workdps(digits + 10):
+            u = _kL_cached(i, digits + 5)[0]
+            return u**2 / mpmath.mpf(self.length) ** 2 * mpmath.sqrt(
+                mpmath.mpf(self.EI) / mpmath.mpf(self.rho))
+
+    def frequency_scaled(self, factor: float) -> "Beam":
+        """The same beam with every ω_i multiplied by ``factor``.
+
+        Implemented as EI → factor²·EI, which leaves ρ, the mode shapes and
+        Φ_i unchanged.  "All frequency modes lowered by 30 %" is
+        ``frequency_scaled(0.7)``.
+        """
+        factor = _check_positive(factor, "factor")
+        return replace(self, EI=self.EI * factor**2, name=f"{self.name} (ω×{factor:g})")
+
+    @classmethod
+    def from_first_mode(cls, length: float, omega1: float, mass: float,
+                        name: str = "beam", unit: str = "m") -> "Beam":
+        """Beam with first clamped-free frequency ``omega1`` and total mass ``mass``."""
+        length = _check_positive(length, "length")
+        omega1 = _check_positive(omega1, "omega1")
+        mass = _check_positive(mass, "mass")
+        rho = mass / length
+        c = omega1 * length**2 / float(_kL_cached(1, 20)[0]) ** 2
+        return cls(length=length, EI=c**2 * rho, rho=rho, name=name, unit=unit)
+
+    @classmethod
+    def from_reduced_model(cls, length: float, gain: float, zero_sq: float,
+                           name: str = "beam", unit: str = "m") -> "Beam":
+        """Calibrate a beam from a collocated rigid + 1-mode model.
+
+        For n = 1 and x_j = 0, (3.7) is
+        P = (s² + ω_1²) / (ρL (1 − Φ_1²) s² (s² + ω_1²/(1 − Φ_1²))),
+        so the zero gives ω_1² = ``zero_sq`` and the gain gives
+        ρL = 1/(``gain``·(1 − Φ_1²)).  The pole ω_1²/(1 − Φ_1²) is then a
+        prediction, not an input.
+        """
+        gain = _check_positive(gain, "gain")
+        zero_sq = _check_positive(zero_sq, "zero_sq")
+        mass = 1.0 / (gain * (1.0 - Phi(1) ** 2))
+        return cls.from_first_mode(length, math.sqrt(zero_sq), mass, name=name, unit=unit)
+
+    @classmethod
+    def dissertation_3ft(cls) -> "Beam":
+        """The 3 ft aluminium beam of Examples 3.1, 3.3, 3.5 and §4.2 of [Thesis]_.
+
+        Its physical data are not printed.  It is calibrated from the reduced
+        model of Example 3.3, P_4 = 0.0121 (s² + 6.67)/(s²(s² + 17.24)), with
+        :meth:`from_reduced_model`: ω_1² = 6.67 s⁻² and ρL = 1/(0.0121(1 − Φ_1²)).
+        Length unit: ft; time: s; the force and output units are those of P_4
+        (not stated in the dissertation).  The printed pole 17.24 is reproduced
+        (17.2385…), an independent check of the calibration.
+        """
+        return cls.from_reduced_model(3.0, 0.0121, 6.67, name="3 ft aluminium beam", unit="ft")
+
+
+# --------------------------------------------------------------------------
+# symbolic derivation of (2.20)–(2.21)
+# --------------------------------------------------------------------------
+
+
+def printed_model_matrices(n: int) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:
+    """M, K, F of (2.20)–(2.21) as printed, truncated to n modes (comparison target)."""
+    n = _check_mode_number(n, "n")
+    Ph = sp.symbols(f"Phi1:{n + 1}")
+    w = sp.symbols(f"omega1:{n + 1}", positive=True)
+    M = sp.eye(n + 1)
+    for i in range(n):
+        M[0, i + 1] = M[i + 1, 0] = Ph[i]
+    K = sp.diag(0, *[wi**2 for wi in w])
+    F = sp.Matrix([1] + [0] * n)
+    return M, K, F
+
+
+@functools.lru_cache(maxsize=None)
+def derive_model_matrices(n: int) -> dict:
+    """Derive M, K, F from T (2.5), V (2.6), δW (2.8) with w = Σ φ_i q_i (2.15).
+
+    SymPy expands T and V for n modes; each spatial integral of a product of
+    mode shapes is replaced by its value, which :func:`flexsym.modes.derive_modes`
+    proved: ∫φ_i dx = LΦ_i, ∫φ_iφ_j dx = Lδ_ij, and ∫φ_i''φ_j'' dx = L k_i⁴ δ_ij
+    (two integrations by parts with (2.4), then (2.16)).  The mass and
+    stiffness matrices are the Hessians of T and V, F the coefficient of δz in
+    δW, all divided by ρL; ω_i² = k_i⁴ EI/ρ is (2.19).
+
+    Returns
+    -------
+    dict
+        ``M``, ``K``, ``F`` (sympy matrices), ``T``, ``V`` (the reduced
+        energies) and ``matches_printed`` (zero difference with (2.20)–(2.21)).
+    """
+    n = _check_mode_number(n, "n")
+    t = sp.Symbol("t")
+    L, rho, EI = sp.symbols("L rho EI", positive=True)
+    z = sp.Function("z")(t)
+    q = [sp.Function(f"q{i}")(t) for i in range(1, n + 1)]
+    k = sp.symbols(f"k1:{n + 1}", positive=True)
+    Ph = sp.symbols(f"Phi1:{n + 1}")
+    phi = [sp.Function(f"phi{i}") for i in range(1, n + 1)]
+    X = sp.Symbol("x")
+
+    v_t = z.diff(t) + sum(phi[i](X) * q[i].diff(t) for i in range(n))
+    w_xx = sum(phi[i](X).diff(X, 2) * q[i] for i in range(n))
+    T_density = sp.expand(rho * v_t**2 / 2)
+    V_density = sp.expand(EI * w_xx**2 / 2)
+
+    def integrate(density: sp.Expr) -> sp.Expr:
+        out = sp.Integer(0)
+        for term in sp.Add.make_args(density):
+            spatial = [f for f in sp.Mul.make_args(term) if f.has(X)]
+            const = sp.Mul(*[f for f in sp.Mul.make_args(term) if not f.has(X)])
+            out += const * _modal_integral(sp.Mul(*spatial), phi, X, L, k, Ph)
+        return sp.expand(out)
+
+    T = integrate(T_density)
+    V = integrate(V_density)
+    theta = [z] + q
+    dtheta = [th.diff(t) for th in theta]
+    Msym = sp.Matrix(n + 1, n + 1, lambda a, b: sp.diff(T, dtheta[a], dtheta[b])) / (rho * L)
+    w = sp.symbols(f"omega1:{n + 1}", positive=True)
+    Ksym = sp.Matrix(n + 1, n + 1, lambda a, b: sp.diff(V, theta[a], theta[b])) / (rho * L)
+    Ksym = Ksym.subs({k[i] ** 4: w[i] ** 2 * rho / EI for i in range(n)})
+    # generalised forces: coefficients of the virtual displacements in δW (2.8)
+    f = sp.Symbol("f")
+    dth = sp.symbols(f"delta_theta0:{n + 1}")
+    dW = f * dth[0]  # δW = f δz, δz = δθ_0
+    Fsym = sp.Matrix([sp.diff(dW, d) for d in dth]) / f
+    Mp, Kp, Fp = printed_model_matrices(n)
+    ok = (sp.simplify(Msym - Mp) == sp.zeros(n + 1, n + 1)
+          and sp.simplify(Ksym - Kp) == sp.zeros(n + 1, n + 1)
+          and sp.simplify(Fsym - Fp) == sp.zeros(n + 1, 1))
+    return {"M": Msym, "K": Ksym, "F": Fsym, "T": T, "V": V, "matches_printed": bool(ok)}
+
+
+def _modal_integral(expr, phi, X, L, k, Ph):
+    """∫_0^L expr dx for expr = 1, φ_i, φ_iφ_j or φ_i''φ_j'' (proved identities)."""
+    if expr == 1:
+        return L
+    fac = sp.Mul.make_args(expr)
+    powers = sp.Mul(*fac).as_powers_dict()
+    items = []
+    for base, e in powers.items():
+        items += [base] * int(e)
+    idx = []
+    order = []
+    for it in items:
+        if isinstance(it, sp.Derivative):
+            f = it.expr.func
+            order.append(it.derivative_count)
+        else:
+            f = it.func
+            order.append(0)
+        idx.append([p for p in range(len(phi)) if phi[p] == f][0])
+    if len(items) == 1 and order == [0]:
+        return L * Ph[idx[0]]
+    if len(items) == 2 and order == [0, 0]:
+        return L if idx[0] == idx[1] else 0
+    if len(items) == 2 and order == [2, 2]:
+        return L * k[idx[0]] ** 4 if idx[0] == idx[1] else 0
+    raise ValueError(f"no modal identity for ∫ {expr} dx")
+
+
+# --------------------------------------------------------------------------
+# numeric model
+# --------------------------------------------------------------------------
+
+
+class BeamModel:
+    """A beam truncated to ``n_modes`` flexible modes (plus the rigid-body mode).
+
+    Parameters
+    ----------
+    beam : Beam
+    n_modes : int
+        Number n of flexible modes (>= 1).  The state-space model has order
+        2(n + 1); "the 12th-order evaluation model" of [Thesis]_ is n = 5.
+
+    Examples
+    --------
+    >>> m = BeamModel(Beam.dissertation_3ft(), 1)
+    >>> P = m.transfer_function(0.0)
+    >>> [round(float(abs(p)**2), 2) for p in sorted(P.poles(), key=abs)][-1]
+    17.24
+    """
+
+    def __init__(self, beam: Beam, n_modes: int) -> None:
+        if not isinstance(beam, Beam):
+            raise ValueError(f"beam must be a flexsym Beam, got {type(beam).__name__}")
+        self.beam = beam
+        self.n_modes = _check_mode_number(n_modes, "n_modes")
+        n = self.n_modes
+        self.omega = beam.omegas(n)
+        self.Phi = np.array([Phi(i) for i in range(1, n + 1)])
+
+    def __repr__(self) -> str:
+        return f"BeamModel({self.beam!r}, n_modes={self.n_modes})"
+
+    # -- matrices (2.20)–(2.21), normalised by ρL ------------------------
+    @property
+    def M(self) -> np.ndarray:
+        """Mass matrix of (2.20)–(2.21) (normalised by ρL)."""
+        n = self.n_modes
+        M = np.eye(n + 1)
+        M[0, 1:] = M[1:, 0] = self.Phi
+        return M
+
+    @property
+    def K(self) -> np.ndarray:
+        """Stiffness matrix diag(0, ω_1², …, ω_n²) of (2.20)."""
+        return np.diag(np.r_[0.0, self.omega**2])
+
+    @property
+    def F(self) -> np.ndarray:
+        """Input vector (1, 0, …, 0)ᵀ of (2.21), as an (n+1)×1 array."""
+        F = np.zeros((self.n_modes + 1, 1))
+        F[0, 0] = 1.0
+        return F
+
+    def _positions(self, x) -> np.ndarray:
+        return np.atleast_1d(_check_positions(x, self.beam.length))
+
+    def output_matrix(self, x) -> np.ndarray:
+        """C = [1, φ_1(x_j), …, φ_n(x_j)] of (3.5), one row per position in ``x``.
+
+        The output is the absolute displacement v = z + w at x_j.
+        """
+        xs = self._positions(x)
+        rows = np.ones((xs.size, self.n_modes + 1))
+        for i in range(1, self.n_modes + 1):
+            rows[:, i] = mode_shape(i, xs, self.beam.length)
+        return rows
+
+    def sensor_matrix(self, positions: Sequence[float], a: Sequence[float],
+                      b: Sequence[float]) -> np.ndarray:
+        """C̃_k of (2.25) on the state x̃ = [q_1, q̇_1, …, q_n, q̇_n] (2.23).
+
+        Sensor i contributes two rows, (a_i φ_j(x_i), 0) and (0, b_i φ_j(x_i)),
+        exactly as printed; the scalar measurement (2.24) y_i = a_i w + b_i ẇ
+        is the sum of the two rows.  Outputs are of the flexure w, as (2.24).
+        """
+        xs = self._positions(positions)
+        a = np.atleast_1d(np.asarray(a, dtype=float))
+        b = np.atleast_1d(np.asarray(b, dtype=float))
+        if a.shape != xs.shape or b.shape != xs.shape:
+            raise ValueError("positions, a and b must have the same length")
+        if not (np.isfinite(a).all() and np.isfinite(b).all()):
+            raise ValueError("sensor gains a, b must be finite")
+        n = self.n_modes
+        C = np.zeros((2 * xs.size, 2 * n))
+        for j in range(1, n + 1):
+            ph = mode_shape(j, xs, self.beam.length)
+            C[0::2, 2 * (j - 1)] = a * ph
+            C[1::2, 2 * (j - 1) + 1] = b * ph
+        return C
+
+    # -- transfer function (3.7) -----------------------------------------
+    def transfer_function(self, x: float):
+        """P = C(s²M + K)⁻¹F / (ρL) of (3.7) as a python-control TransferFunction.
+
+        Numerator a_n(λ) (3.8) and denominator λ d_n(λ), λ = s², with
+        d_n(λ) = Π(λ + ω_i²) − λ Σ Φ_i² Π_{j≠i}(λ + ω_j²) (Schur complement of
+        M), in descending powers of s.  Float64: fine for n ≲ 12; use
+        :meth:`polynomials` for more modes or more digits.
+        """
+        import control
+
+        num, den = self.polynomials(x, digits=None)
+        lead = den[0]  # monic denominator
+        return control.tf(_lambda_to_s([c / lead for c in num]),
+                          _lambda_to_s([c / lead for c in den]))
+
+    def polynomials(self, x: float, digits: int | None = 30):
+        """Numerator and denominator of (3.7) as coefficient lists in λ = s².
+
+        Returns ``(num, den)``, descending powers of λ, including the gain
+        1/(ρL) in ``num``.  With ``digits`` an mpmath computation (ω_i, Φ_i,
+        φ_i(x_j) at that precision; beam data and x taken as exact), else
+        float64.
+        """
+        xs = self._positions(x)
+        if xs.size != 1:
+            raise ValueError("polynomials() takes a single sensor position")
+        xj = float(xs[0])
+        n = self.n_modes
+        if digits is None:
+            w2 = list(self.omega**2)
+            K = list(self.Phi * self.output_matrix(xj)[0, 1:])
+            P2 = list(self.Phi**2)
+            one, mass = 1.0, self.beam.mass
+            num = _secular_poly(w2, K, one)
+            den = _secular_poly(w2, P2, one) + [0.0]
+            return [c / mass for c in num], den
+        with mpmath.workdps(digits + 10):
+            w2 = [self.beam.omega_mp(i, digits + 5) ** 2 for i in range(1, n + 1)]
+            Ph = [Phi(i, digits + 5) for i in range(1, n + 1)]
+            ph = [mode_shape_mp(i, xj, self.beam.length, digits + 5) for i in range(1, n + 1)]
+            K = [p * q for p, q in zip(Ph, ph)]
+            num = _secular_poly(w2, K, mpmath.mpf(1))
+            den = _secular_poly(w2, [p * p for p in Ph], mpmath.mpf(1)) + [mpmath.mpf(0)]
+            mass = mpmath.mpf(self.beam.length) * mpmath.mpf(self.beam.rho)
+            return [c / mass for c in num], den
+
+    # -- state space (2.26) ---------------------------------------------
+    def modal_basis(self) -> tuple[np.ndarray, np.ndarray]:
+        """Frequencies and M-orthonormal modes of the (n+1)-DOF model (2.3).
+
+        Solves K v = Ω² M v with Vᵀ M V = I; the first mode is the rigid-body
+        mode (Ω_0 = 0).  M is positive definite since det M = 1 − Σ Φ_i² > 0.
+        """
+        import scipy.linalg
+
+        ev, V = scipy.linalg.eigh(self.K, self.M)
+        ev[0] = 0.0 if abs(ev[0]) < 1e-12 * ev[-1] else ev[0]
+        return np.sqrt(np.maximum(ev, 0.0)), V
+
+    def state_space(self, positions: Sequence[float] = (0.0,), rates: Sequence[float] = ()):
+        """Modal state space (2.26): x_k = (η_0, η̇_0, …, η_n, η̇_n).
+
+        Parameters
+        ----------
+        positions : sequence of float
+            Locations of position sensors (absolute displacement v, as (3.5)).
+        rates : sequence of float
+            Locations of rate sensors (v̇).
+
+        Returns
+        -------
+        control.StateSpace
+            Order 2(n + 1), input f, outputs the position then the rate sensors.
+        """
+        import control
+
+        Om, V = self.modal_basis()
+        n1 = self.n_modes + 1
+        A = np.zeros((2 * n1, 2 * n1))
+        for j in range(n1):
+            A[2 * j, 2 * j + 1] = 1.0
+            A[2 * j + 1, 2 * j] = -Om[j] ** 2
+        Bm = V.T @ self.F / self.beam.mass
+        B = np.zeros((2 * n1, 1))
+        B[1::2, 0] = Bm[:, 0]
+        rows = []
+        pos = list(np.atleast_1d(positions)) if len(np.atleast_1d(positions)) else []
+        rat = list(np.atleast_1d(rates)) if len(np.atleast_1d(rates)) else []
+        if not pos and not rat:
+            raise ValueError("at least one position or rate sensor is needed")
+        for xj in pos:
+            r = np.zeros(2 * n1)
+            r[0::2] = (self.output_matrix(xj) @ V)[0]
+            rows.append(r)
+        for xj in rat:
+            r = np.zeros(2 * n1)
+            r[1::2] = (self.output_matrix(xj) @ V)[0]
+            rows.append(r)
+        C = np.array(rows)
+        return control.ss(A, B, C, np.zeros((C.shape[0], 1)))
+
+
+def _secular_poly(w2: list, K: list, one) -> list:
+    """Coefficients (descending in λ) of Π(λ + w2_i) − λ Σ K_i Π_{j≠i}(λ + w2_j).
+
+    Eq. (3.8)/(3.14) of [Thesis]_; works for floats and mpmath numbers.
+    """
+    n = len(w2)
+    total = [one]
+    for c in w2:
+        total = _polymul(total, [one, c])
+    acc = [one * 0] * (n + 1)
+    for i in range(n):
+        p = [one]
+        for j, c in enumerate(w2):
+            if j != i:
+                p = _polymul(p, [one, c])
+        p = p + [one * 0]  # multiply by λ
+        acc = [a + K[i] * b for a, b in zip(acc, p)]
+    return [a - b for a, b in zip(total, acc)]
+
+
+def _polymul(p: list, q: list) -> list:
+    out = [p[0] * 0] * (len(p) + len(q) - 1)
+    for i, a in enumerate(p):
+        for j, b in enumerate(q):
+            out[i + j] += a * b
+    return out
+
+
+def _lambda_to_s(coeffs: list) -> list[float]:
+    """Descending coefficients in λ = s² → descending coefficients in s."""
+    out: list[float] = []
+    for c in coeffs:
+        out += [float(c), 0.0]
+    return out[:-1]
