@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from .modes import (
     ModeDerivation, Phi, derive_kL_asymptotic, derive_modes, kL, kL_arb,
-    kL_asymptotic, kL_float, mode_shape, mode_shape_arb, mode_shape_mp,
+    kL_asymptotic, kL_float, kL_offset, mode_shape, mode_shape_arb, mode_shape_mp,
     mode_shape_textbook, sigma, stable_mode_shape_expression,
 )
 
@@ -17,6 +17,6 @@ __version__ = "0.1.0"
 
 __all__ = [
     "ModeDerivation", "Phi", "derive_kL_asymptotic", "derive_modes", "kL", "kL_arb",
-    "kL_asymptotic", "kL_float", "mode_shape", "mode_shape_arb", "mode_shape_mp",
+    "kL_asymptotic", "kL_float", "kL_offset", "mode_shape", "mode_shape_arb", "mode_shape_mp",
     "mode_shape_textbook", "sigma", "stable_mode_shape_expression",
 ]

@@ -48,6 +48,7 @@ __all__ = [
     "kL",
     "kL_arb",
     "kL_float",
+    "kL_offset",
     "kL_asymptotic",
     "sigma",
     "Phi",
@@ -404,6 +405,19 @@ def kL(i: int, digits: int = 15) -> mpmath.mpf:
     val = _kL_cached(i, digits)[0]
     with mpmath.workdps(digits + 10):
         return +val
+
+
+def kL_offset(i: int, digits: int = 15) -> mpmath.mpf:
+    """ε_i = k_i L − (2i − 1)π/2 to ``digits`` significant digits.
+
+    Computed directly (Newton on ε, see :func:`kL`), so it keeps full relative
+    precision even when ε ~ e^{-(2i−1)π/2} is far below the precision of k_i L.
+    """
+    i = _check_mode_number(i)
+    digits = _check_digits(digits)
+    eps = _kL_cached(i, digits)[1]
+    with mpmath.workdps(digits + 10):
+        return +eps
 
 
 def kL_float(n: int) -> np.ndarray:

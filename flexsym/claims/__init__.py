@@ -1,0 +1,219 @@
+"""Registry of the dissertation's statements and their verdicts.
+
+Every check of a statement of [Thesis]_ is a function registered with
+:func:`claim`; it receives a :class:`ClaimContext` (where to put figures) and
+returns an :class:`Outcome`: the printed value, the computed value, a
+:class:`Verdict` and a one-line reason, plus any misprints found
+(:class:`Finding`).  The per-chapter modules (``ch2``, …) hold the claims;
+:func:`run_claims` runs them, never letting one crash abort the others.
+
+References
+----------
+.. [Thesis] ``shared/seeds/000_42def49a44f32580.txt``.
+"""
+from __future__ import annotations
+
+import enum
+import importlib
+import time
+import traceback
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Callable, Iterable
+
+__all__ = [
+    "Verdict",
+    "Finding",
+    "Outcome",
+    "Claim",
+    "ClaimContext",
+    "ClaimResult",
+    "claim",
+    "registry",
+    "load_all",
+    "select",
+    "run_claims",
+    "CHAPTER_MODULES",
+]
+
+CHAPTER_MODULES = ("ch2",)
+"""Claim modules (under :mod:`flexsym.claims`) loaded by :func:`load_all`."""
+
+
+class Verdict(str, enum.Enum):
+    """How a statement fared."""
+
+    VERIFIED = "verified"
+    REFUTED = "refuted"
+    DEVIATION = "reproduced with deviation"
+    NOT_CHECKABLE = "not checkable"
+    ERROR = "error"  # the check itself crashed: a defect of flexsym, not a verdict
+
+
+@dataclass(frozen=True)
+class Finding:
+    """A misprint or error of the dissertation: what is printed vs what is right."""
+
+    claim: str
+    printed: str
+    computed: str
+    why: str
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """What a check returns."""
+
+    verdict: Verdict
+    printed: str
+    computed: str
+    reason: str
+    findings: tuple[Finding, ...] = ()
+    figures: tuple[str, ...] = ()
+    details: dict = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class Claim:
+    """A registered statement of [Thesis]_ and the function that decides it."""
+
+    id: str
+    chapter: str
+    source: str
+    statement: str
+    func: Callable[["ClaimContext"], Outcome]
+
+    @property
+    def check(self) -> str:
+        """Dotted name of the deciding function, e.g. ``flexsym.claims.ch2:check_x``."""
+        return f"{self.func.__module__}:{self.func.__qualname__}"
+
+
+@dataclass
+class ClaimContext:
+    """Passed to every check: where figures go (None: do not draw)."""
+
+    figure_dir: Path | None = None
+
+    def save_figure(self, fig, name: str) -> str | None:
+        """Save a matplotlib figure as ``figure_dir/name.png``; return its relative path."""
+        if self.figure_dir is None:
+            import matplotlib.pyplot as plt
+
+            plt.close(fig)
+            return None
+        self.figure_dir.mkdir(parents=True, exist_ok=True)
+        path = self.figure_dir / f"{name}.png"
+        fig.savefig(path, dpi=110, bbox_inches="tight", metadata={"Software": None})
+        import matplotlib.pyplot as plt
+
+        plt.close(fig)
+        return f"{self.figure_dir.name}/{path.name}"
+
+
+@dataclass(frozen=True)
+class ClaimResult:
+    """A claim together with its outcome and the time it took."""
+
+    claim: Claim
+    outcome: Outcome
+    seconds: float
+
+    def to_dict(self) -> dict:
+        """The claims.json record (schema in README)."""
+        o = self.outcome
+        return {
+            "id": self.claim.id,
+            "chapter": self.claim.chapter,
+            "source": self.claim.source,
+            "statement": self.claim.statement,
+            "printed": o.printed,
+            "computed": o.computed,
+            "verdict": o.verdict.value,
+            "reason": o.reason,
+            "check": self.claim.check,
+            "findings": [asdict(f) for f in o.findings],
+            "figures": list(o.figures),
+            "seconds": round(self.seconds, 3),
+        }
+
+
+_REGISTRY: dict[str, Claim] = {}
+
+
+def claim(id: str, *, chapter: str, source: str, statement: str):
+    """Decorator registering a check function under ``id``.
+
+    Examples
+    --------
+    >>> @claim("doc.example", chapter="doc", source="nowhere", statement="1 + 1 = 2")
+    ... def _check(ctx):
+    ...     return Outcome(Verdict.VERIFIED, "2", str(1 + 1), "arithmetic")
+    >>> registry()["doc.example"].check.endswith("_check")
+    True
+    >>> _ = _REGISTRY.pop("doc.example")
+    """
+
+    def deco(func: Callable[[ClaimContext], Outcome]):
+        if id in _REGISTRY and _REGISTRY[id].func is not func:
+            raise ValueError(f"claim id {id!r} registered twice")
+        _REGISTRY[id] = Claim(id=id, chapter=chapter, source=source, statement=statement, func=func)
+        return func
+
+    return deco
+
+
+def registry() -> dict[str, Claim]:
+    """All registered claims (load the chapter modules first with :func:`load_all`)."""
+    return dict(_REGISTRY)
+
+
+def load_all() -> dict[str, Claim]:
+    """Import every chapter module of :data:`CHAPTER_MODULES` and return the registry."""
+    for mod in CHAPTER_MODULES:
+        importlib.import_module(f"{__name__}.{mod}")
+    return registry()
+
+
+def select(only: str | None = None, claim_id: str | None = None) -> list[Claim]:
+    """Claims of chapter ``only`` (e.g. ``"CH2"``, case-insensitive) or the one ``claim_id``."""
+    claims = list(load_all().values())
+    if claim_id is not None:
+        if claim_id not in _REGISTRY:
+            raise ValueError(f"unknown claim id {claim_id!r}")
+        return [_REGISTRY[claim_id]]
+    if only is not None:
+        chap = only.lower()
+        claims = [c for c in claims if c.chapter.lower() == chap]
+        if not claims:
+            chapters = sorted({c.chapter for c in _REGISTRY.values()})
+            raise ValueError(f"no claims for chapter {only!r}; chapters: {', '.join(chapters)}")
+    return claims
+
+
+def _run_one(c: Claim, ctx: ClaimContext) -> ClaimResult:
+    t0 = time.perf_counter()
+    try:
+        out = c.func(ctx)
+        if not isinstance(out, Outcome):
+            raise TypeError(f"check returned {type(out).__name__}, not Outcome")
+    except Exception as exc:  # a crash is reported, never aborts the run
+        tb = traceback.format_exc(limit=3)
+        out = Outcome(Verdict.ERROR, "", "", f"check crashed: {type(exc).__name__}: {exc}",
+                      details={"traceback": tb})
+    return ClaimResult(c, out, time.perf_counter() - t0)
+
+
+def run_claims(claims: Iterable[Claim], ctx: ClaimContext | None = None,
+               progress: Callable[[int, int, Claim], None] | None = None) -> list[ClaimResult]:
+    """Run ``claims`` in order; ``progress(k, total, claim)`` is called before each."""
+    ctx = ctx or ClaimContext()
+    claims = list(claims)
+    results = []
+    for k, c in enumerate(claims):
+        if progress is not None:
+            progress(k, len(claims), c)
+        results.append(_run_one(c, ctx))
+    if progress is not None and claims:
+        progress(len(claims), len(claims), claims[-1])
+    return results

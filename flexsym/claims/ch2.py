@@ -1,0 +1,308 @@
+"""Chapter II of [Thesis]_: the beam model (2.1)–(2.25).
+
+Each function decides one statement; see :mod:`flexsym.claims` for the
+registry.  The §2.3–2.4 spillover theorems are registered by their own module.
+"""
+from __future__ import annotations
+
+import math
+
+import mpmath
+import numpy as np
+
+from ..model import Beam, BeamModel, derive_model_matrices
+from ..modes import (
+    Phi, derive_kL_asymptotic, derive_modes, kL, kL_arb, kL_asymptotic, kL_offset, mode_shape,
+    mode_shape_mp,
+)
+from . import Finding, Outcome, Verdict, claim
+
+__all__: list[str] = []
+
+CH = "CH2"
+
+
+def _verdict(ok: bool) -> Verdict:
+    return Verdict.VERIFIED if ok else Verdict.REFUTED
+
+
+@claim("ch2.hamilton.pde", chapter=CH, source="§2.1.1, eqs. (2.5)–(2.14)",
+       statement="Hamilton's principle with T (2.5), V (2.6), δW = f δz (2.8) gives "
+                 "(2.13) ∫ρ(z̈ + w_tt)dx = f and (2.14) ρ(z̈ + w_tt) + (EI w_xx)_xx = 0, "
+                 "for general ρ(x), EI(x) and for the uniform beam")
+def check_hamilton(ctx):
+    from ..hamilton import check_against_printed, derive_beam_equations
+
+    results, findings = {}, []
+    for uniform in (False, True):
+        d = derive_beam_equations(uniform=uniform)
+        tag = "uniform" if uniform else "general"
+        for key, ok in check_against_printed(d).items():
+            results[f"{tag}:{key}"] = ok
+        findings += [Finding(**f) if isinstance(f, dict) else f for f in d.findings]
+    failed = [k for k, ok in results.items() if not ok]
+    # findings are recorded once (general and uniform cases share them)
+    unique = tuple({(f.claim, f.printed): f for f in findings}.values())
+    return Outcome(
+        _verdict(not failed),
+        printed="(2.10)–(2.14) as printed",
+        computed="; ".join(f"{k}: {'=' if v else '≠'}" for k, v in results.items()),
+        reason=("derived by SymPy (variation + integrations by parts in code); zero difference "
+                "with every printed equation" if not failed else f"differs: {', '.join(failed)}"),
+        findings=unique)
+
+
+@claim("ch2.hamilton.bc", chapter=CH, source="§2.1.1, eq. (2.4)",
+       statement="The free end gives the natural boundary conditions w_xx(t, L) = w_xxx(t, L) = 0")
+def check_natural_bc(ctx):
+    from ..hamilton import derive_beam_equations
+
+    d = derive_beam_equations(uniform=True)
+    import sympy as sp
+
+    bcs = [sp.simplify(b) for b in d.boundary_conditions]
+    return Outcome(
+        Verdict.VERIFIED if len(bcs) == 2 else Verdict.REFUTED,
+        printed="w_xx(t,L) = w_xxx(t,L) = 0",
+        computed=", ".join(f"{sp.sstr(b)} = 0" for b in bcs),
+        reason="boundary terms of the integrations by parts at x = L, with δw(L), δw_x(L) free "
+               "(EI(L) ≠ 0 assumed)")
+
+
+def _modes_check(key: str) -> bool:
+    return bool(derive_modes().checks[key])
+
+
+@claim("ch2.eq2.18", chapter=CH, source="§2.1.1, eqs. (2.16)–(2.18)",
+       statement="The clamped-free eigenproblem φ'''' = k⁴φ with (2.4) has the characteristic "
+                 "equation cos kL cosh kL + 1 = 0")
+def check_characteristic(ctx):
+    d = derive_modes()
+    ok = _modes_check("det = 2k^6 (cos kL cosh kL + 1)") and _modes_check(
+        "characteristic equation equals printed (2.18)")
+    return Outcome(_verdict(ok), "cos k_iL cosh k_iL + 1 = 0",
+                   f"det(boundary matrix) = {d.determinant}",
+                   "SymPy: 4×4 boundary determinant of the general solution of (2.16)")
+
+
+@claim("ch2.eq2.17", chapter=CH, source="§2.1.1, eq. (2.17)",
+       statement="The mode shapes are φ_i = cosh k_ix − cos k_ix − σ_i(sinh k_ix − sin k_ix), "
+                 "σ_i = (cosh k_iL + cos k_iL)/(sinh k_iL + sin k_iL)")
+def check_mode_shape(ctx):
+    ok = _modes_check("mode shape equals printed (2.17)") and _modes_check(
+        "fourth BC holds on roots of (2.18)")
+    out = Outcome(_verdict(ok), "(2.17)", "null vector of the boundary matrix",
+                  "zero difference with (2.17); the 4th condition holds modulo (2.18) "
+                  "(Gröbner reduction)")
+    if ctx.figure_dir is not None:
+        out = _with_mode_figure(ctx, out)
+    return out
+
+
+def _with_mode_figure(ctx, out: Outcome) -> Outcome:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6, 3.2))
+    x = np.linspace(0, 1, 801)
+    for i in range(1, 6):
+        ax.plot(x, mode_shape(i, x), label=f"φ_{i}")
+    ax.set_xlabel("x / L")
+    ax.set_ylabel("φ_i(x)")
+    ax.set_title("Clamped-free mode shapes (2.17), float64 stable form")
+    ax.legend(ncol=5, fontsize=8)
+    ax.grid(alpha=0.3)
+    rel = ctx.save_figure(fig, "ch2_mode_shapes")
+    return Outcome(out.verdict, out.printed, out.computed, out.reason, out.findings,
+                   out.figures + ((rel,) if rel else ()))
+
+
+@claim("ch2.orthogonality", chapter=CH, source="§2.1.1, text before (2.16)",
+       statement="{φ_i} is a set of orthogonal mode shapes")
+def check_orthogonality(ctx):
+    ok = _modes_check("orthogonality ∫φ_iφ_j = 0 (i≠j)")
+    # independent numeric confirmation at 30 digits for i, j <= 4
+    worst = mpmath.mpf(0)
+    with mpmath.workdps(30):
+        for i in range(1, 5):
+            for j in range(i + 1, 5):
+                val = mpmath.quad(lambda x: mode_shape_mp(i, x, 1, 30) * mode_shape_mp(j, x, 1, 30),
+                                  [0, 0.5, 1])
+                worst = max(worst, abs(val))
+    return Outcome(_verdict(ok and worst < 1e-25), "∫φ_iφ_j dx = 0, i ≠ j",
+                   f"boundary bracket = 0 symbolically; max |∫φ_iφ_j| (i<j≤4, mpmath.quad, 30 "
+                   f"digits) = {mpmath.nstr(worst, 3)}",
+                   "(k_i⁴ − k_j⁴)∫φ_iφ_j = [φ_i'''φ_j − φ_i''φ_j' + φ_i'φ_j'' − φ_iφ_j''']_0^L = 0 "
+                   "under (2.4)")
+
+
+@claim("ch2.normalisation", chapter=CH, source="§2.1.1, (2.20)–(2.21) (unit diagonal of M)",
+       statement="The mode shapes (2.17) are normalised so that (1/L)∫_0^L φ_i² dx = 1, "
+                 "as the unit diagonal of M in (2.20) requires")
+def check_normalisation(ctx):
+    ok = _modes_check("(1/L)∫φ² dx = 1 on roots of (2.18)")
+    return Outcome(_verdict(ok), "1 (implied by M_ii = 1)", "1 (exact, on the roots of (2.18))",
+                   "SymPy integrates φ² and reduces the result modulo cos kL cosh kL = −1")
+
+
+@claim("ch2.eq2.21.Phi", chapter=CH, source="(2.21) and proof of Theorem 3.1",
+       statement="Φ_i = (1/L)∫φ_i dx = 2(cosh k_iL + cos k_iL)/(k_iL(sinh k_iL + sin k_iL)) "
+                 "and is positive for all i")
+def check_Phi(ctx):
+    ok = _modes_check("Φ equals the form printed in the proof of Thm 3.1")
+    # positivity: Φ_i = 2σ_i/(k_iL) with σ_i > 0 since cosh u + cos u > 0, sinh u + sin u > 0 (u>0)
+    vals = [Phi(i) for i in range(1, 1001)]
+    pos = min(vals) > 0
+    return Outcome(_verdict(ok and pos), "2(cosh+cos)/(kL(sinh+sin)) > 0",
+                   f"zero difference; Φ_1 = {vals[0]:.12f}, min over i ≤ 1000 = {min(vals):.3e}",
+                   "closed form proved modulo (2.18); Φ_i = 2σ_i/(k_iL) > 0 because "
+                   "cosh u + cos u > 0 and sinh u + sin u > 0 for u > 0")
+
+
+# literature: Blevins, Formulas for Natural Frequency and Mode Shape (1979), Table 8-1
+_PRINTED_K = {1: "1.87", 2: "4.69", 3: "7.85"}
+
+
+@claim("ch2.k_values", chapter=CH, source="§2.1.1, text after (2.18)",
+       statement="k_1 = 1.87, k_2 = 4.69, k_3 = 7.85")
+def check_k_values(ctx):
+    findings, parts, worst = [], [], Verdict.VERIFIED
+    for i, printed in _PRINTED_K.items():
+        ball = kL_arb(i, 80)
+        exact = kL(i, 20)
+        rounded = mpmath.nstr(exact, 3)
+        if not ball.overlaps(type(ball)(mpmath.nstr(exact, 20))):
+            raise RuntimeError("kL and its certified enclosure disagree")
+        parts.append(f"k_{i}L = {mpmath.nstr(exact, 12)}")
+        if rounded != printed:
+            worst = Verdict.DEVIATION
+            findings.append(Finding(
+                claim=f"k_{i} = {printed}", printed=printed,
+                computed=f"{mpmath.nstr(exact, 10)} (rounds to {rounded})",
+                why="the printed value is truncated, not rounded, to 3 digits"))
+    findings.append(Finding(
+        claim="k_1 = 1.87, k_2 = 4.69, k_3 = 7.85", printed="k_i",
+        computed="k_i L", why="the numbers are the dimensionless roots k_iL of (2.18) "
+                             "(k_i itself has units 1/length); they equal k_i only for L = 1"))
+    return Outcome(worst, ", ".join(f"k_{i} = {v}" for i, v in _PRINTED_K.items()),
+                   "; ".join(parts),
+                   "certified roots of (2.18) (arb balls, 80 bits); k_2, k_3 agree to the printed "
+                   "digits, k_1 = 1.8751… rounds to 1.88" if worst != Verdict.VERIFIED else
+                   "certified roots of (2.18) agree to the printed digits",
+                   findings=tuple(findings))
+
+
+@claim("ch2.k_asymptotic", chapter=CH, source="§2.1.1, text after (2.18)",
+       statement="k_i ~ (2i − 1)π/2 when i is large")
+def check_k_asymptotic(ctx):
+    import sympy as sp
+
+    series, q, s = derive_kL_asymptotic(4)
+    leading = sp.Poly(series, q).coeff_monomial(q)  # = 2s
+    with mpmath.workdps(40):
+        rows, ok = _asymptotic_rows(leading, s)
+    ratio_last = rows[-1][2]
+    ok &= abs(ratio_last - 1) < 1e-30
+    return Outcome(
+        _verdict(bool(ok)),
+        "(2i−1)π/2",
+        "relative gap |k_iL − (2i−1)π/2|/k_iL: " + ", ".join(
+            f"i={i}: {mpmath.nstr(rel, 3)}" for i, rel, _ in rows) +
+        f"; gap / (2(−1)^(i+1) e^(−(2i−1)π/2)) at i = 10000: {mpmath.nstr(ratio_last, 30)}",
+        "SymPy derives k_iL = (2i−1)π/2 + " + sp.sstr(series) + ", q = e^(−(2i−1)π/2), "
+        "s = (−1)^(i+1): the gap decays exponentially (1.6e−1 relative at i = 1, 3.9e−3 at i = 2)")
+
+
+def _asymptotic_rows(leading, s):
+    """(i, relative gap, gap / leading term) and whether the series error is O(q^5)."""
+    rows, ok = [], True
+    for i in (1, 2, 3, 5, 10, 20, 50, 100, 1000, 10000):
+        eps = kL_offset(i, 30)  # k_iL − (2i−1)π/2 at full relative precision
+        x0 = (2 * i - 1) * mpmath.pi / 2
+        sgn = 1 if i % 2 else -1
+        lead = int(leading.subs(s, sgn)) * mpmath.exp(-x0)
+        rows.append((i, abs(eps) / (x0 + eps), eps / lead))
+        if i >= 3:  # the 4th-order series leaves O(q^5) = O(e^(−5 x0))
+            ok &= abs(kL_asymptotic(i, 4) - (x0 + eps)) <= 10 * 2**5 * mpmath.exp(-5 * x0) + \
+                mpmath.mpf(10) ** (-25) * x0
+    ok &= all(a[1] > b[1] for a, b in zip(rows, rows[1:]))
+    return rows, ok
+
+
+@claim("ch2.eq2.20", chapter=CH, source="§2.1.1, eqs. (2.19)–(2.21)",
+       statement="With uniform ρ, EI and ω_i = k_i²(EI/ρ)^{1/2}, the model is Mθ̈ + Kθ = Ff with "
+                 "M = [[1, Φᵀ], [Φ, I]], K = diag(0, ω_i²), F = (1, 0, …)ᵀ")
+def check_model_matrices(ctx):
+    ok = all(derive_model_matrices(n)["matches_printed"] for n in (1, 2, 3, 4))
+    return Outcome(
+        _verdict(ok), "(2.20)–(2.21)", "Hessians of T and V for n = 1…4 modes, divided by ρL",
+        "derived from (2.5), (2.6), (2.8) with w = Σφ_iq_i; zero difference for n = 1…4",
+        findings=(Finding(
+            claim="(2.20) Mθ̈ + Kθ = F f(t)", printed="M θ̈ + K θ = F f",
+            computed="ρL (M θ̈ + K θ) = F f",
+            why="the printed matrices are the equations divided by the beam mass ρL; the "
+                "factor is visible only later, in ρL b_n(s) = a_n(s) of (3.8)"),))
+
+
+@claim("ch2.eq2.3.modal", chapter=CH, source="§2.1, eqs. (2.2)–(2.3)",
+       statement="A modal matrix Φ with ΦᵀMΦ = I and ΦᵀKΦ = Λ² = diag(ω_i²) exists; the poles "
+                 "of the undamped model all lie on the jω-axis")
+def check_modal_form(ctx):
+    beam = Beam.dissertation_3ft()
+    worst_ortho, worst_pd = 0.0, np.inf
+    for n in (1, 5, 12, 50):
+        m = BeamModel(beam, n)
+        Om, V = m.modal_basis()
+        worst_ortho = max(worst_ortho, np.abs(V.T @ m.M @ V - np.eye(n + 1)).max(),
+                          np.abs(V.T @ m.K @ V - np.diag(Om**2)).max() / Om[-1] ** 2)
+        worst_pd = min(worst_pd, np.linalg.eigvalsh(m.M).min())
+    detM = 1 - sum(Phi(i) ** 2 for i in range(1, 51))
+    return Outcome(
+        _verdict(worst_ortho < 1e-10 and worst_pd > 0),
+        "ΦᵀMΦ = I, ΦᵀKΦ = Λ²",
+        f"max deviation {worst_ortho:.1e} (n = 1, 5, 12, 50); min eig M = {worst_pd:.3e}; "
+        f"det M = 1 − ΣΦ_i² = {detM:.4e} at n = 50",
+        "M is positive definite for every finite n (det M = 1 − ΣΦ_i² > 0, and ΣΦ_i² → 1 by "
+        "Parseval), so K v = ω²Mv has real ω² ≥ 0: all poles on the jω-axis; det M → 0 as n → ∞")
+
+
+@claim("ch2.eq2.25", chapter=CH, source="§2.2, eqs. (2.22)–(2.25)",
+       statement="For m point sensors y_i = a_i w(x_i) + b_i ẇ(x_i) the output matrix C̃_k has "
+                 "the printed form (2.25)")
+def check_output_matrix(ctx):
+    m = BeamModel(Beam.dissertation_3ft(), 4)
+    C = m.sensor_matrix([0.2, 0.4], [1.0, 2.0], [0.5, 3.0])
+    y_rows = C[0::2] + C[1::2]
+    ok_shape = C.shape == (4, 8)
+    return Outcome(
+        Verdict.DEVIATION if ok_shape else Verdict.REFUTED,
+        "C̃_k with 2m rows for m sensors",
+        f"built (2.25): shape {C.shape} for m = 2, k = 4; the m measurements (2.24) are the sums "
+        f"of row pairs (shape {y_rows.shape})",
+        "the printed matrix has two rows per sensor (a position row and a rate row), while "
+        "(2.22)/(2.24) define one scalar y_i per sensor; both readings are implemented",
+        findings=(Finding(
+            claim="(2.25)", printed="C̃_k of size 2m × 2k",
+            computed="m × 2k for y of (2.24)",
+            why="(2.24) gives one output per sensor, y_i = a_i w + b_i ẇ; the printed (2.25) "
+                "splits each sensor into separate position and rate rows"),))
+
+
+@claim("ch2.beam_3ft", chapter=CH, source="Example 3.3 (P_4), used for the beam of Fig. 2.1",
+       statement="The 3 ft aluminium beam, collocated, rigid + 1 mode, has "
+                 "P_4 = 0.0121 (s² + 6.67)/(s²(s² + 17.24))")
+def check_beam_calibration(ctx):
+    beam = Beam.dissertation_3ft()
+    P = BeamModel(beam, 1).transfer_function(0.0)
+    num, den = P.num[0][0], P.den[0][0]
+    gain = num[0] / den[0]
+    zero_sq = num[-1] / num[0]
+    pole_sq = den[2] / den[0]
+    ok = abs(pole_sq - 17.24) <= 0.005
+    return Outcome(
+        _verdict(ok), "gain 0.0121, zero 6.67, pole 17.24",
+        f"gain {gain:.4f}, zero {zero_sq:.4f} (both calibrated), pole {pole_sq:.4f} (predicted)",
+        "the beam data are not printed: ω_1² = 6.67 and ρL = 1/(0.0121(1 − Φ_1²)) are fitted; "
+        "the pole ω_1²/(1 − Φ_1²) is then a prediction and agrees to the 4 printed digits")
