@@ -707,17 +707,21 @@ def mode_shape_arb(i: int, x, L=1, prec: int = 64, max_prec: int = 1 << 16):
     i = _check_mode_number(i)
     if isinstance(prec, bool) or not isinstance(prec, Integral) or prec < 2:
         raise ValueError(f"prec must be an integer >= 2, got {prec!r}")
-    xa = flint.arb(x) if not isinstance(x, flint.arb) else x
-    La = flint.arb(L) if not isinstance(L, flint.arb) else L
-    if not La > 0:
-        raise ValueError(f"L must be positive, got {L!r}")
-    if xa < 0 or xa > La:
-        raise ValueError(f"x must lie in [0, L], got {x!r}")
-    work = prec + 30 + int(1.5 * float(_kL_cached(i, 20)[0]))
+    def exact(v):  # strings are parsed at the working precision, floats are exact
+        return v if isinstance(v, flint.arb) else flint.arb(v)
+
     old = flint.ctx.prec
+    work = prec + 30 + int(1.5 * float(_kL_cached(i, 20)[0]))
     try:
+        flint.ctx.prec = work
+        xa, La = exact(x), exact(L)
+        if not La > 0:
+            raise ValueError(f"L must be positive, got {L!r}")
+        if xa < 0 or xa > La:
+            raise ValueError(f"x must lie in [0, L], got {x!r}")
         while work <= max_prec:
             flint.ctx.prec = work
+            xa, La = exact(x), exact(L)
             u = kL_arb(i, work)
             a = u * xa / La
             sig = (u.cosh() + u.cos()) / (u.sinh() + u.sin())
