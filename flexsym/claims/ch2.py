@@ -31,6 +31,8 @@ def _verdict(ok: bool) -> Verdict:
                  "(2.13) ∫ρ(z̈ + w_tt)dx = f and (2.14) ρ(z̈ + w_tt) + (EI w_xx)_xx = 0, "
                  "for general ρ(x), EI(x) and for the uniform beam")
 def check_hamilton(ctx):
+    import sympy as sp
+
     from ..hamilton import check_against_printed, derive_beam_equations
 
     results, findings = {}, []
@@ -39,34 +41,49 @@ def check_hamilton(ctx):
         tag = "uniform" if uniform else "general"
         for key, ok in check_against_printed(d).items():
             results[f"{tag}:{key}"] = ok
-        findings += [Finding(**f) if isinstance(f, dict) else f for f in d.findings]
+        findings += [Finding(claim=str(f["claim"]), printed=sp.sstr(f["printed"]),
+                             computed=sp.sstr(f["computed"]), why=str(f["why"]))
+                     for f in d.findings]
     failed = [k for k, ok in results.items() if not ok]
-    # findings are recorded once (general and uniform cases share them)
-    unique = tuple({(f.claim, f.printed): f for f in findings}.values())
+    # a finding is recorded once (general case first); the overall sign of (2.12)–(2.14) is a
+    # convention (each expression is set to zero), kept as a note, not an erratum
+    unique: dict[str, Finding] = {}
+    notes = []
+    for f in findings:
+        if f.claim.startswith("overall sign"):
+            notes.append(f.why)
+        else:
+            unique.setdefault(f.claim, f)
+    unique = tuple(unique.values())
     return Outcome(
         _verdict(not failed),
         printed="(2.10)–(2.14) as printed",
         computed="; ".join(f"{k}: {'=' if v else '≠'}" for k, v in results.items()),
         reason=("derived by SymPy (variation + integrations by parts in code); zero difference "
-                "with every printed equation" if not failed else f"differs: {', '.join(failed)}"),
-        findings=unique)
+                "with every printed equation (up to the overall sign of an expression set to 0)"
+                if not failed else f"differs: {', '.join(failed)}"),
+        findings=unique, details={"notes": sorted(set(notes))})
 
 
 @claim("ch2.hamilton.bc", chapter=CH, source="§2.1.1, eq. (2.4)",
        statement="The free end gives the natural boundary conditions w_xx(t, L) = w_xxx(t, L) = 0")
 def check_natural_bc(ctx):
-    from ..hamilton import derive_beam_equations
-
-    d = derive_beam_equations(uniform=True)
     import sympy as sp
 
-    bcs = [sp.simplify(b) for b in d.boundary_conditions]
+    from ..hamilton import check_against_printed, derive_beam_equations
+
+    oks, shown = [], []
+    for uniform in (False, True):
+        d = derive_beam_equations(uniform=uniform)
+        oks.append(check_against_printed(d)["bc_L"])
+        shown.append(", ".join(f"{sp.sstr(b)} = 0" for b in d.boundary_conditions))
     return Outcome(
-        Verdict.VERIFIED if len(bcs) == 2 else Verdict.REFUTED,
+        _verdict(all(oks)),
         printed="w_xx(t,L) = w_xxx(t,L) = 0",
-        computed=", ".join(f"{sp.sstr(b)} = 0" for b in bcs),
-        reason="boundary terms of the integrations by parts at x = L, with δw(L), δw_x(L) free "
-               "(EI(L) ≠ 0 assumed)")
+        computed=f"general: {shown[0]}; uniform: {shown[1]}",
+        reason="coefficients of δw_x(t,L) and δw(t,L) in the boundary terms that the "
+               "integrations by parts produce; equivalent to the printed pair since EI(L) > 0 "
+               "(determinant −EI(L)²)")
 
 
 def _modes_check(key: str) -> bool:
