@@ -56,6 +56,7 @@ __all__ = [
     "mode_shape_textbook",
     "mode_shape_mp",
     "mode_shape_arb",
+    "mode_shape_ball",
 ]
 
 # --------------------------------------------------------------------------
@@ -466,11 +467,16 @@ def kL_arb(i: int, prec: int = 128):
     RuntimeError
         If the sign change cannot be certified (not expected).
     """
-    import flint
-
     i = _check_mode_number(i)
     if isinstance(prec, bool) or not isinstance(prec, Integral) or prec < 16:
         raise ValueError(f"prec must be an integer >= 16 bits, got {prec!r}")
+    return _kL_arb_cached(i, int(prec))
+
+
+@functools.lru_cache(maxsize=8192)
+def _kL_arb_cached(i: int, prec: int):
+    import flint
+
     dps = int(prec * 0.30103) + 5
     _u, eps, s = _kL_cached(i, dps)
     old = flint.ctx.prec
@@ -479,7 +485,9 @@ def kL_arb(i: int, prec: int = 128):
         x0 = (2 * i - 1) * flint.arb.pi() / 2
         e_mid = flint.arb(mpmath.nstr(eps, dps + 5, min_fixed=-1, max_fixed=-1)
                           if eps != 0 else 0)
-        r = flint.arb(2) ** (-prec) * (abs(e_mid.mid()) + flint.arb(2) ** (-prec))
+        # absolute radius 2^-prec·k_iL: a relative accuracy of prec bits for k_iL, and far
+        # above the 2^-(prec+20) evaluation error of g, so the sign test can succeed
+        r = flint.arb(2) ** (-prec) * (2 * i)
         lo, hi = e_mid.mid() - r, e_mid.mid() + r
 
         def g(e):
@@ -686,6 +694,39 @@ def mode_shape_mp(i: int, x, L=1, digits: int = 30) -> mpmath.mpf:
         val = mpmath.cosh(a) - mpmath.cos(a) - sig * (mpmath.sinh(a) - mpmath.sin(a))
     with mpmath.workdps(digits):
         return +val
+
+
+@functools.lru_cache(maxsize=None)
+def _stable_ball_function():
+    """The bounded form of (2.17) as plain Python arithmetic (works on arb balls)."""
+    phi_aux, _sigma_aux, proved = stable_mode_shape_expression()
+    if not proved:  # pragma: no cover
+        raise RuntimeError("rearranged mode shape is not equal to (2.17)")
+    return sp.lambdify(_aux, phi_aux, modules=[{}])
+
+
+def mode_shape_ball(i: int, t, prec: int = 64):
+    """φ_i at t = x/L ∈ [0, 1] as an arb ball, from the bounded form of (2.17).
+
+    No cancellation occurs in the bounded form, so the ball's radius is a few
+    units of 2^-prec for every mode (contrast :func:`mode_shape_arb`, which
+    evaluates the textbook formula and must raise the precision with i).
+    ``t`` must be exact (a float, int, or an arb ball).
+    """
+    import flint
+
+    old = flint.ctx.prec
+    try:
+        flint.ctx.prec = prec
+        ta = t if isinstance(t, flint.arb) else flint.arb(t)
+        u = _kL_arb_cached(i, prec)
+        a = u * ta
+        Ea = (-a).exp()
+        Eu = (-u).exp()
+        Eau = (a - u).exp()
+        return _stable_ball_function()(Ea, Eu, Eau, a.cos(), a.sin(), u.cos(), u.sin())
+    finally:
+        flint.ctx.prec = old
 
 
 def mode_shape_arb(i: int, x, L=1, prec: int = 64, max_prec: int = 1 << 16):
