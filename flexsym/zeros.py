@@ -1,0 +1,574 @@
+"""Certified zeros and poles of the n-mode beam, eqs. (3.7)–(3.15) of [Thesis]_.
+
+The numerator of P = C(s²M + K)⁻¹F / (ρL) (3.7) is, in λ = s² (3.8), (3.14),
+
+    a_n(λ) = Π(λ + ω_i²) − λ Σ K_i Π_{j≠i}(λ + ω_j²),   K_i = Φ_i φ_i(x_j),
+
+and the denominator is λ d_n(λ) with d_n = a_n|_{K_i → Φ_i²} (Schur complement
+of M).  The engine:
+
+1. **Float64 approximation without coefficients.**  Dividing by Π(λ + ω_i²),
+   a_n = 0 ⟺ c + Σ K_i ω_i²/(λ + ω_i²) = 0 with c = 1 − ΣK_i, i.e. μ = −λ is an
+   eigenvalue of the diagonal-plus-rank-one matrix diag(ω_i²) + (1/c) u vᵀ,
+   u_i = ω_i, v_i = K_i ω_i.  Batched LAPACK over all sensor positions, then two
+   Newton steps on the secular function.  No polynomial coefficient is ever
+   formed in float64 (they span ~10³⁰⁰ at n = 50, where ``numpy.roots``
+   overflows).
+2. **Certification in ball arithmetic (python-flint).**  a_n is built as an
+   ``arb_poly`` from certified ω_i², Φ_i, φ_i(x_j) (:mod:`flexsym.modes`), and
+   each approximate zero is certified by the Krawczyk test in complex ball
+   arithmetic: for a box D around the candidate c, if
+   K(D) = c − Y a(c) + (1 − Y a'(D))(D − c) lies in the interior of D, a has
+   exactly one zero in D, and it lies in K(D).  A box centred on the real axis
+   proves the zero real (a has real coefficients).  With n pairwise disjoint
+   boxes and a leading coefficient 1 − ΣK_i certified non-zero, *all* zeros
+   are enclosed.  When a test fails the precision is doubled and the centres
+   refined; when the maximum precision is reached, :class:`CertificationError`
+   is raised — unverified numbers are never returned.
+
+References
+----------
+.. [Thesis] ``shared/seeds/000_42def49a44f32580.txt``.
+"""
+from __future__ import annotations
+
+import functools
+import math
+from dataclasses import dataclass
+from typing import Callable, Sequence
+
+import numpy as np
+
+from .model import Beam, BeamModel
+from .modes import _check_mode_number, _check_positions, _kL_arb_cached, mode_shape, mode_shape_ball
+
+__all__ = [
+    "CertificationError",
+    "Zero",
+    "ZeroSet",
+    "modal_balls",
+    "sensor_gains",
+    "numerator_poly",
+    "approximate_roots",
+    "certify_roots",
+    "zeros",
+    "poles",
+    "zeros_sweep",
+    "gain_sum",
+]
+
+_KINDS = ("imaginary-axis", "real (NMP pair)", "complex (quadruple)")
+
+
+class CertificationError(RuntimeError):
+    """The engine could not certify a result; nothing unverified is returned."""
+
+
+@dataclass(frozen=True)
+class Zero:
+    """One zero of a_n(λ), with a rigorous enclosure.
+
+    Attributes
+    ----------
+    lam : flint.acb
+        Box containing exactly one zero λ = s² of a_n.
+    kind : str
+        ``"imaginary-axis"`` (λ < 0: s = ±j√−λ), ``"real (NMP pair)"`` (λ > 0:
+        s = ±√λ, one zero in the right half plane), ``"complex (quadruple)"``
+        (s = ±√λ, ±√λ̄, two in the right half plane).  Certified: a real zero
+        is proved real, the sign of λ and of Im λ are proved.
+    """
+
+    lam: object
+    kind: str
+
+    @property
+    def s(self) -> tuple:
+        """Enclosures of the s-plane zeros ±√λ (the principal root first, Re ≥ 0)."""
+        r = self.lam.sqrt()
+        return (r, -r)
+
+    @property
+    def rel_radius(self) -> float:
+        """Radius of the enclosure relative to |λ| (upper bound)."""
+        return float(self.lam.rad().upper()) / float(abs(self.lam).lower())
+
+    @property
+    def mid(self) -> complex:
+        return complex(self.lam.mid())
+
+
+@dataclass(frozen=True)
+class ZeroSet:
+    """All zeros of a_n(λ) for one sensor position, certified.
+
+    ``zeros`` holds one entry per zero in λ (complex ones in conjugate pairs),
+    sorted by |λ|; ``leading`` encloses 1 − ΣK_i; ``prec`` is the precision in
+    bits at which the certificate was obtained.
+    """
+
+    n: int
+    x: float
+    zeros: tuple[Zero, ...]
+    leading: object
+    prec: int
+
+    @property
+    def lam(self) -> np.ndarray:
+        """Midpoints of the λ enclosures (complex128)."""
+        return np.array([z.mid for z in self.zeros], dtype=complex)
+
+    @property
+    def s(self) -> np.ndarray:
+        """Midpoints of all 2n s-plane zeros (complex128)."""
+        r = np.sqrt(self.lam.astype(complex))
+        return np.concatenate([r, -r])
+
+    @property
+    def max_rel_radius(self) -> float:
+        return max((z.rel_radius for z in self.zeros), default=0.0)
+
+    @property
+    def n_nmp(self) -> int:
+        """Number of s-plane zeros in the open right half plane."""
+        return sum(1 if z.kind == _KINDS[1] else 2 if z.kind == _KINDS[2] else 0 for z in self.zeros)
+
+    def kinds(self) -> dict[str, int]:
+        out = {k: 0 for k in _KINDS}
+        for z in self.zeros:
+            out[z.kind] += 1
+        return out
+
+
+# ---------------------------------------------------------------------------
+# ball data of the model
+# ---------------------------------------------------------------------------
+
+
+@functools.lru_cache(maxsize=64)
+def _modal_balls_cached(length: float, EI: float, rho: float, n: int, prec: int):
+    import flint
+
+    old = flint.ctx.prec
+    try:
+        flint.ctx.prec = prec
+        scale = flint.arb(EI) / (flint.arb(rho) * flint.arb(length) ** 4)
+        w2 = [_kL_arb_cached(i, prec) ** 4 * scale for i in range(1, n + 1)]
+        Phi = []
+        for i in range(1, n + 1):
+            u = _kL_arb_cached(i, prec)
+            Phi.append(2 * (u.cosh() + u.cos()) / ((u.sinh() + u.sin()) * u))
+        lin = [flint.arb_poly([w, 1]) for w in w2]
+        pre = [flint.arb_poly([1])]
+        for p in lin:
+            pre.append(pre[-1] * p)
+        suf = [flint.arb_poly([1])]
+        for p in reversed(lin):
+            suf.append(suf[-1] * p)
+        suf = suf[::-1]
+        lam = flint.arb_poly([0, 1])
+        # λ Π_{j≠i}(λ + ω_j²), x-independent
+        others = [lam * pre[i] * suf[i + 1] for i in range(n)]
+        return tuple(w2), tuple(Phi), pre[-1], tuple(others)
+    finally:
+        flint.ctx.prec = old
+
+
+def modal_balls(beam: Beam, n: int, prec: int = 128):
+    """Certified ω_i², Φ_i (arb) and the x-independent polynomials of (3.14).
+
+    Returns ``(omega2, Phi, P, others)``: ball lists ω_i², Φ_i, the ``arb_poly``
+    P(λ) = Π(λ + ω_i²) and ``others[i]`` = λ Π_{j≠i}(λ + ω_j²).  The beam data
+    are taken as exact binary numbers.
+    """
+    n = _check_mode_number(n, "n")
+    return _modal_balls_cached(beam.length, beam.EI, beam.rho, n, int(prec))
+
+
+def sensor_gains(beam: Beam, n: int, x: float, prec: int = 128) -> list:
+    """K_i = Φ_i φ_i(x_j), i = 1..n, as arb balls (Theorem 3.1 of [Thesis]_)."""
+    x = float(_check_positions(x, beam.length))
+    import flint
+
+    _w2, Phi, _P, _o = modal_balls(beam, n, prec)
+    old = flint.ctx.prec
+    try:
+        flint.ctx.prec = prec
+        t = flint.arb(x) / flint.arb(beam.length)
+        return [Phi[i - 1] * mode_shape_ball(i, t, prec) for i in range(1, n + 1)]
+    finally:
+        flint.ctx.prec = old
+
+
+def gain_sum(beam: Beam, n: int, x, exact: bool = False):
+    """Σ K_i(x) (float64, vectorised over x), or an arb ball when ``exact``.
+
+    Theorem 3.1 part 3 of [Thesis]_: a zero is at infinity when Σ K_i = 1.
+    """
+    n = _check_mode_number(n, "n")
+    if exact:
+        import flint
+
+        old = flint.ctx.prec
+        flint.ctx.prec = 128
+        try:
+            return sum(sensor_gains(beam, n, x, 128), flint.arb(0))
+        finally:
+            flint.ctx.prec = old
+    m = BeamModel(beam, n)
+    xs = _check_positions(x, beam.length)
+    total = np.zeros_like(np.asarray(xs, dtype=float))
+    for i in range(1, n + 1):
+        total = total + m.Phi[i - 1] * mode_shape(i, xs, beam.length)
+    return total if np.ndim(x) else float(total)
+
+
+def numerator_poly(beam: Beam, n: int, x: float, prec: int = 128, gains=None):
+    """a_n(λ) of (3.8) as an ``arb_poly`` (ascending coefficients), gain 1/(ρL) excluded."""
+    import flint
+
+    _w2, _Phi, P, others = modal_balls(beam, n, prec)
+    K = gains if gains is not None else sensor_gains(beam, n, x, prec)
+    old = flint.ctx.prec
+    try:
+        flint.ctx.prec = prec
+        acc = flint.arb_poly([0])
+        for k, o in zip(K, others):
+            acc += o * k
+        return P - acc
+    finally:
+        flint.ctx.prec = old
+
+
+def _denominator_poly(beam: Beam, n: int, prec: int):
+    """d_n(λ) = a_n with K_i → Φ_i² (the invariant poles, without the root λ = 0)."""
+    _w2, Phi, _P, _o = modal_balls(beam, n, prec)
+    return numerator_poly(beam, n, 0.0, prec, gains=[p * p for p in Phi])
+
+
+# ---------------------------------------------------------------------------
+# float64 approximation (batched)
+# ---------------------------------------------------------------------------
+
+
+def approximate_roots(omega2: np.ndarray, K: np.ndarray, newton_steps: int = 2) -> np.ndarray:
+    """Float64 zeros of a_n(λ) from the diagonal-plus-rank-one eigenproblem.
+
+    Parameters
+    ----------
+    omega2 : (n,) array
+        ω_i².
+    K : (..., n) array
+        Gains K_i, any leading batch shape.
+
+    Returns
+    -------
+    (..., n) complex array, λ values (sorted by |λ|).  Where 1 − ΣK_i = 0 to
+    rounding the matrix is infinite and the row is NaN.
+    """
+    omega2 = np.asarray(omega2, dtype=float)
+    K = np.asarray(K, dtype=float)
+    c = 1.0 - K.sum(axis=-1)
+    w = np.sqrt(omega2)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        A = np.zeros(K.shape + (K.shape[-1],))
+        A += np.einsum("i,...j->...ij", w, K * w) / c[..., None, None]
+        idx = np.arange(K.shape[-1])
+        A[..., idx, idx] += omega2
+        bad = ~np.isfinite(A).all(axis=(-1, -2))
+        A[bad] = 0.0
+        lam = -np.linalg.eigvals(A).astype(complex)
+        for _ in range(newton_steps):
+            d = lam[..., :, None] + omega2
+            g = c[..., None] + np.sum(K[..., None, :] * omega2 / d, axis=-1)
+            dg = -np.sum(K[..., None, :] * omega2 / d**2, axis=-1)
+            step = g / dg
+            # a polish only: the eigenvalues are already close, so a large step means the
+            # secular function is degenerate there (e.g. K_i = 0 at a node) and is refused
+            ok = np.isfinite(step) & (np.abs(step) < 1e-6 * np.abs(lam))
+            lam = np.where(ok, lam - step, lam)
+    lam[bad] = np.nan
+    order = np.argsort(np.abs(lam), axis=-1)
+    return np.take_along_axis(lam, order, axis=-1)
+
+
+# ---------------------------------------------------------------------------
+# certification
+# ---------------------------------------------------------------------------
+
+
+def _symmetrise(approx: Sequence[complex]) -> list[complex]:
+    """Make the approximations exactly conjugate-symmetric (real ones exactly real)."""
+    z = [complex(a) for a in approx]
+    n = len(z)
+    out: list[complex | None] = [None] * n
+    used = [False] * n
+    for i in sorted(range(n), key=lambda k: -abs(z[k].imag)):
+        if used[i]:
+            continue
+        gap = min((abs(z[j] - z[i]) for j in range(n) if j != i), default=abs(z[i]) or 1.0)
+        if abs(z[i].imag) <= 1e-9 * max(gap, 1e-300):
+            out[i], used[i] = complex(z[i].real, 0.0), True
+            continue
+        cand = [j for j in range(n) if j != i and not used[j]]
+        j = min(cand, key=lambda k: abs(z[k] - z[i].conjugate())) if cand else None
+        if j is None or abs(z[j] - z[i].conjugate()) > 1e-6 * abs(z[i]):
+            out[i], used[i] = z[i], True  # no partner: leave it, the test will decide
+            continue
+        m = complex((z[i].real + z[j].real) / 2, (abs(z[i].imag) + abs(z[j].imag)) / 2)
+        out[i], out[j] = (m, m.conjugate()) if z[i].imag > 0 else (m.conjugate(), m)
+        used[i] = used[j] = True
+    return out  # type: ignore[return-value]
+
+
+def _inclusion_disks(pc, lc, zb):
+    """Weierstrass–Gerschgorin disks (centre ball, radius) for the points ``zb``.
+
+    For a polynomial p of degree n with leading coefficient lc and distinct
+    points z_i, the Weierstrass corrections W_i = p(z_i)/(lc Π_{j≠i}(z_i − z_j))
+    make p/lc the characteristic polynomial of diag(z_i) − W·1ᵀ (both are monic
+    of degree n and agree at the n points z_i).  By Gerschgorin's theorem (rows)
+    every root lies in a disk |λ − (z_i − W_i)| ≤ (n − 1)|W_i|, and a disk
+    disjoint from all others contains exactly one root.  Only point
+    evaluations are needed, each an exact point in ball arithmetic.
+    """
+    import flint
+
+    n = len(zb)
+    q = flint.acb_poly.from_roots(zb)
+    dq = q.derivative()
+    out = []
+    for zi in zb:
+        W = pc(zi) / (lc * dq(zi))
+        c = zi - W
+        r = (n - 1) * abs(W).upper() + max(c.real.rad(), c.imag.rad()) * 2
+        out.append((c, flint.arb(r.upper() if isinstance(r, flint.arb) else r)))
+    return out
+
+
+def _newton_points(pc, dpc, zb):
+    """One Newton step at each exact point (midpoints kept, at the working precision)."""
+    import flint
+
+    out = []
+    for zi in zb:
+        d = dpc(zi)
+        if d.contains(0):
+            out.append(zi)
+            continue
+        nz = zi - pc(zi) / d
+        im = nz.imag.mid() if not zi.imag.is_zero() else 0
+        out.append(flint.acb(nz.real.mid(), im))
+    return out
+
+
+def certify_roots(poly, approx: Sequence[complex], rel_radius: float = 1e-12,
+                  prec: int = 128, max_prec: int = 4096, rebuild: Callable | None = None):
+    """Certify that ``approx`` approximate all the roots of the real ``arb_poly`` ``poly``.
+
+    Uses the Weierstrass–Gerschgorin inclusion (see :func:`_inclusion_disks`):
+    pairwise disjoint disks, each containing exactly one root, hence all n
+    roots of the degree-n polynomial.  A disk whose mirror image meets no other
+    disk encloses a *real* root (its conjugate would be a second root in it).
+    Centres are refined by Newton steps in ball arithmetic and the precision
+    is doubled until the disks are disjoint and small enough.
+
+    Parameters
+    ----------
+    poly : flint.arb_poly or None
+        Real polynomial of degree len(approx) (ascending coefficients); may be
+        None when ``rebuild`` is given.
+    approx : sequence of complex
+        Approximations (conjugate pairs for non-real roots).
+    rel_radius : float
+        Target upper bound of (radius)/|root|.
+    prec, max_prec : int
+        Starting and largest precision in bits.
+    rebuild : callable, optional
+        ``rebuild(prec) -> arb_poly`` recomputing the polynomial (from certified
+        data) at each precision.
+
+    Returns
+    -------
+    (list of flint.acb, int)
+        One enclosure per root (a real root has an exactly zero imaginary
+        part), and the precision used.
+
+    Raises
+    ------
+    CertificationError
+        If the roots cannot all be certified below ``max_prec`` bits.
+    """
+    import flint
+
+    z = _symmetrise(approx)
+    n = len(z)
+    if any(not (math.isfinite(a.real) and math.isfinite(a.imag)) for a in z):
+        raise CertificationError("approximate roots contain NaN/inf (a zero at infinity?)")
+    old = flint.ctx.prec
+    try:
+        zb = None
+        while prec <= max_prec:
+            flint.ctx.prec = prec
+            if rebuild is not None:
+                poly = rebuild(prec)
+            lc = poly.coeffs()[-1] if poly.degree() >= 0 else flint.arb(0)
+            if poly.degree() != n or lc.contains(0):
+                prec *= 2
+                continue
+            pc = flint.acb_poly(poly)
+            dpc = pc.derivative()
+            if zb is None:
+                zb = [flint.acb(a.real, a.imag) for a in z]
+            for _attempt in range(3):
+                # float64 centres are good to ~1e-13 relative: polish before each test
+                zb = _newton_points(pc, dpc, zb)
+                disks = _inclusion_disks(pc, flint.acb(lc), zb)
+                result = _accept(disks, rel_radius)
+                if result is not None:
+                    return result, prec
+            prec *= 2
+        raise CertificationError(
+            f"could not certify all {n} roots to relative radius {rel_radius:g} "
+            f"below {max_prec} bits (clustered or multiple roots?)")
+    finally:
+        flint.ctx.prec = old
+
+
+def _accept(disks, rel_radius):
+    """Enclosures if the disks are small, pairwise disjoint and classifiable; else None.
+
+    The O(n²) separation tests run in float64 on rigorous bounds: each centre
+    is rounded to the nearest double (error ≤ 2⁻⁵³|c|, plus its ball radius),
+    and a computed distance is trusted only beyond a relative margin of 2⁻⁵⁰,
+    which dominates the rounding of the subtraction and the modulus.
+    """
+    import flint
+
+    n = len(disks)
+    cm = np.array([complex(c.mid()) for c, _ in disks])
+    slack = np.array([float(r) for _, r in disks]) + np.array(
+        [float(max(c.real.rad(), c.imag.rad())) * 1.5 for c, _ in disks])
+    slack = (slack + np.abs(cm) * 2.0**-52) * (1 + 2.0**-50)
+    margin = 1 - 2.0**-50
+    dist = np.abs(cm[:, None] - cm[None, :]) * margin
+    need = slack[:, None] + slack[None, :]
+    np.fill_diagonal(dist, np.inf)
+    if not (dist > need).all():
+        return None
+    mirror = np.abs(np.conj(cm)[:, None] - cm[None, :]) * margin
+    np.fill_diagonal(mirror, np.inf)
+    real = (mirror > need).all(axis=1)
+    boxes = []
+    for i, (c, r) in enumerate(disks):
+        if real[i]:  # the mirror disk meets no other disk: the root is real
+            boxes.append(flint.acb(flint.arb(c.real.mid(), (r + abs(c.imag).upper()).upper())))
+        elif abs(c.imag).lower() > r:  # the root is non-real
+            boxes.append(flint.acb(flint.arb(c.real.mid(), r), flint.arb(c.imag.mid(), r)))
+        else:
+            return None
+        if not (boxes[-1].rad() <= rel_radius * abs(boxes[-1]).lower()):
+            return None
+    return boxes
+
+
+def _classify(box) -> str:
+    if box.imag.is_exact() and box.imag.is_zero():
+        if box.real < 0:
+            return _KINDS[0]
+        if box.real > 0:
+            return _KINDS[1]
+        raise CertificationError("a real zero box contains λ = 0")
+    if box.imag > 0 or box.imag < 0:
+        return _KINDS[2]
+    raise CertificationError("could not decide whether a zero is real")
+
+
+def _zero_set(n, x, poly, approx, rel_radius, prec, rebuild) -> ZeroSet:
+    boxes, used = certify_roots(poly, approx, rel_radius=rel_radius, prec=prec, rebuild=rebuild)
+    zs = sorted((Zero(b, _classify(b)) for b in boxes), key=lambda z: (abs(z.mid), z.mid.imag))
+    lead = poly.coeffs()[-1] if rebuild is None else rebuild(used).coeffs()[-1]
+    return ZeroSet(n=n, x=float(x), zeros=tuple(zs), leading=lead, prec=used)
+
+
+def zeros(beam: Beam, n: int, x: float, rel_radius: float = 1e-12, prec: int = 128) -> ZeroSet:
+    """All zeros of the n-mode transfer function (3.7) at sensor position x, certified.
+
+    Parameters
+    ----------
+    beam : Beam
+    n : int
+        Number of flexible modes.
+    x : float
+        Sensor position in [0, L] (units of ``beam.length``).
+    rel_radius : float
+        Upper bound of each enclosure's radius relative to |λ|.
+    prec : int
+        Starting precision in bits (raised automatically).
+
+    Returns
+    -------
+    ZeroSet
+
+    Raises
+    ------
+    CertificationError
+        If 1 − ΣK_i cannot be separated from 0 (a zero at infinity) or the
+        roots cannot be isolated.
+
+    Examples
+    --------
+    >>> from flexsym.model import Beam
+    >>> zs = zeros(Beam.dissertation_3ft(), 5, 0.0)
+    >>> [z.kind for z in zs.zeros] == ["imaginary-axis"] * 5    # Lemma 3.1
+    True
+    """
+    n = _check_mode_number(n, "n")
+    x = float(_check_positions(x, beam.length))
+    m = BeamModel(beam, n)
+    K = m.Phi * m.output_matrix(x)[0, 1:]
+    approx = approximate_roots(m.omega**2, K[None, :])[0]
+    return _certify_one(beam, n, x, approx, rel_radius, prec)
+
+
+def _certify_one(beam, n, x, approx, rel_radius, prec):
+    def rebuild(p):
+        return numerator_poly(beam, n, x, p)
+
+    return _zero_set(n, x, None, approx, rel_radius, prec, rebuild)
+
+
+def poles(beam: Beam, n: int, rel_radius: float = 1e-12, prec: int = 128) -> ZeroSet:
+    """The invariant poles: zeros of d_n(λ) (plus the double pole s = 0, not listed).
+
+    All lie on the imaginary axis (M is positive definite); returned as a
+    :class:`ZeroSet` for uniformity, with ``x`` = NaN.
+    """
+    n = _check_mode_number(n, "n")
+    m = BeamModel(beam, n)
+    approx = approximate_roots(m.omega**2, (m.Phi**2)[None, :])[0]
+
+    def rebuild(p):
+        return _denominator_poly(beam, n, p)
+
+    return _zero_set(n, math.nan, None, approx, rel_radius, prec, rebuild)
+
+
+def zeros_sweep(beam: Beam, n: int, xs: Sequence[float], rel_radius: float = 1e-12,
+                prec: int = 128, progress: Callable[[int, int, float], None] | None = None
+                ) -> list[ZeroSet]:
+    """Certified zeros at many sensor positions (batched float64 stage)."""
+    n = _check_mode_number(n, "n")
+    xs = np.atleast_1d(_check_positions(xs, beam.length)).astype(float)
+    m = BeamModel(beam, n)
+    Kmat = np.stack([m.Phi[i - 1] * mode_shape(i, xs, beam.length) for i in range(1, n + 1)],
+                    axis=-1)
+    approx = approximate_roots(m.omega**2, Kmat)
+    out = []
+    for k, x in enumerate(xs):
+        if progress is not None:
+            progress(k, len(xs), float(x))
+        out.append(_certify_one(beam, n, float(x), approx[k], rel_radius, prec))
+    if progress is not None:
+        progress(len(xs), len(xs), float(xs[-1]) if len(xs) else math.nan)
+    return out
