@@ -52,6 +52,7 @@ __all__ = [
     "approximate_roots",
     "certify_roots",
     "zeros",
+    "secular_zeros",
     "poles",
     "zeros_sweep",
     "gain_sum",
@@ -75,7 +76,8 @@ class Zero:
     kind : str
         ``"imaginary-axis"`` (λ < 0: s = ±j√−λ), ``"real (NMP pair)"`` (λ > 0:
         s = ±√λ, one zero in the right half plane), ``"complex (quadruple)"``
-        (s = ±√λ, ±√λ̄, two in the right half plane).  Certified: a real zero
+        (λ and its conjugate, also listed, give s = ±√λ, ±√λ̄: two in the
+        right half plane).  Certified: a real zero
         is proved real, the sign of λ and of Im λ are proved.
     """
 
@@ -130,8 +132,12 @@ class ZeroSet:
 
     @property
     def n_nmp(self) -> int:
-        """Number of s-plane zeros in the open right half plane."""
-        return sum(1 if z.kind == _KINDS[1] else 2 if z.kind == _KINDS[2] else 0 for z in self.zeros)
+        """Number of s-plane zeros in the open right half plane.
+
+        Each λ off the negative real axis gives exactly one: √λ (Re > 0) and
+        −√λ; a conjugate pair λ, λ̄ is listed twice and gives the quadruple's two.
+        """
+        return sum(z.kind != _KINDS[0] for z in self.zeros)
 
     def kinds(self) -> dict[str, int]:
         out = {k: 0 for k in _KINDS}
@@ -536,6 +542,52 @@ def _certify_one(beam, n, x, approx, rel_radius, prec):
         return numerator_poly(beam, n, x, p)
 
     return _zero_set(n, x, None, approx, rel_radius, prec, rebuild)
+
+
+def _secular_poly_balls(omega2, K, prec: int):
+    """Π(λ + ω_i²) − λ Σ K_i Π_{j≠i}(λ + ω_j²) as an arb_poly from exact float data."""
+    import flint
+
+    old = flint.ctx.prec
+    try:
+        flint.ctx.prec = prec
+        lin = [flint.arb_poly([flint.arb(float(w)), 1]) for w in omega2]
+        P = flint.arb_poly([1])
+        for p in lin:
+            P *= p
+        acc = flint.arb_poly([0])
+        lam = flint.arb_poly([0, 1])
+        for i, k in enumerate(K):
+            q = lam * flint.arb(float(k))
+            for j, p in enumerate(lin):
+                if j != i:
+                    q *= p
+            acc += q
+        return P - acc
+    finally:
+        flint.ctx.prec = old
+
+
+def secular_zeros(omega2: Sequence[float], K: Sequence[float], rel_radius: float = 1e-12,
+                  prec: int = 128) -> ZeroSet:
+    """Certified zeros of Π(λ + ω_i²) − λ Σ K_i Π_{j≠i}(λ + ω_j²) for any data.
+
+    The numerator (3.14) of [Thesis]_ for a user's own plant of class (3.3):
+    ``omega2`` (ω_i² > 0) and gains ``K`` are taken as exact binary numbers.
+    """
+    omega2 = np.asarray(omega2, dtype=float)
+    K = np.asarray(K, dtype=float)
+    if omega2.ndim != 1 or omega2.shape != K.shape or omega2.size == 0:
+        raise ValueError("omega2 and K must be 1-d arrays of the same positive length")
+    if not (np.isfinite(omega2).all() and np.isfinite(K).all()):
+        raise ValueError("omega2 and K must be finite")
+    if (omega2 <= 0).any():
+        raise ValueError("omega2 must be positive")
+    if len(set(omega2.tolist())) != omega2.size:
+        raise ValueError("omega2 must be distinct")
+    approx = approximate_roots(omega2, K[None, :])[0]
+    return _zero_set(omega2.size, math.nan, None, approx, rel_radius, prec,
+                     lambda p: _secular_poly_balls(omega2, K, p))
 
 
 def poles(beam: Beam, n: int, rel_radius: float = 1e-12, prec: int = 128) -> ZeroSet:

@@ -5,10 +5,12 @@ import os
 
 import mpmath
 import pytest
-from hypothesis import HealthCheck, settings
+from hypothesis import HealthCheck, Phase, settings
 
-settings.register_profile("default", max_examples=60, deadline=None)
-settings.register_profile("ci", max_examples=200, deadline=None, derandomize=True,
+# the "explain" phase imports libcst, whose import raises a DeprecationWarning (an error here)
+_PHASES = [p for p in Phase if p is not Phase.explain]
+settings.register_profile("default", max_examples=60, deadline=None, phases=_PHASES)
+settings.register_profile("ci", max_examples=200, deadline=None, derandomize=True, phases=_PHASES,
                           suppress_health_check=[HealthCheck.too_slow])
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci" if os.environ.get("CI") else "default"))
 
