@@ -1,0 +1,497 @@
+"""Zero loci of the n-mode beam as the sensor moves: branches and events.
+
+Theorem 3.1 of [Thesis]_ describes how the zeros of (3.7) move as x_j goes
+from 0 to L.  This module tracks them (every sample certified by
+:func:`flexsym.zeros.zeros`) as continuous, labelled branches and locates the
+events to ≥ 10 digits:
+
+* ``"zero at infinity"`` — Σ K_i(x) = 1: a zero passes through ∞ from the
+  imaginary axis to the real axis (Theorem 3.1 part 3);
+* ``"pole crossing"`` — an imaginary-axis zero passes an invariant pole
+  (a pole–zero cancellation at that x);
+* ``"collision"`` — two real λ-roots meet and leave into the complex plane
+  (or a complex pair returns to the real axis);
+* ``"first NMP"`` — the smallest x with a zero in the open right half plane.
+
+Branches are followed in the reversed variable α = 1/λ of (3.15): Ψ(α) has
+degree n for every x (its leading coefficient Π ω_i² never vanishes), so its
+roots are continuous in x even where a zero of a_n passes through infinity.
+Consecutive samples are matched by a minimum-cost assignment in a relative
+metric; an interval whose matching is not clearly unambiguous is bisected.
+
+References
+----------
+.. [Thesis] ``shared/seeds/000_42def49a44f32580.txt``.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Callable
+
+import numpy as np
+
+from .model import Beam
+from .modes import Phi, _check_mode_number
+from .zeros import CertificationError, ZeroSet, gain_sum, poles, zeros
+
+__all__ = [
+    "Event",
+    "Loci",
+    "track_loci",
+    "sum_one_positions",
+    "collisions",
+    "pole_crossings",
+    "nmp_onset",
+    "interlacing_range",
+]
+
+EVENT_KINDS = ("zero at infinity", "pole crossing", "collision", "first NMP")
+
+
+@dataclass(frozen=True)
+class Event:
+    """An event along the loci, located to ``digits`` significant digits.
+
+    ``x`` is a decimal string (the position, in the beam's length unit),
+    ``certified`` says whether a sign change was verified in ball arithmetic
+    on a bracket of relative width 1e-12 around it.
+    """
+
+    kind: str
+    x: str
+    detail: str
+    certified: bool = False
+    lam: str = ""
+
+    @property
+    def xf(self) -> float:
+        return float(self.x)
+
+
+@dataclass
+class Loci:
+    """Tracked zero branches of the n-mode beam over sensor positions.
+
+    Attributes
+    ----------
+    x : (P,) array
+        Sample positions (adaptively refined).
+    lam : (P, n) complex array
+        λ = s² of each branch (column) at each position (midpoints of the
+        certified enclosures; ∞ is never reached at a sample).
+    kinds : (P, n) array of str
+        Certified kind of each zero (see :class:`flexsym.zeros.Zero`).
+    max_rel_radius : float
+        Largest relative enclosure radius over all samples.
+    events : list of Event
+    poles : (n,) array
+        λ of the invariant poles (negative reals).
+    """
+
+    beam: Beam
+    n: int
+    x: np.ndarray
+    lam: np.ndarray
+    kinds: np.ndarray
+    max_rel_radius: float
+    poles: np.ndarray
+    events: list[Event] = field(default_factory=list)
+
+    def n_nmp(self) -> np.ndarray:
+        """Number of right-half-plane zeros at each sample."""
+        return (self.kinds != "imaginary-axis").sum(axis=1)
+
+    def to_dict(self) -> dict:
+        return {
+            "n": self.n,
+            "x": [float(v) for v in self.x],
+            "branches": [
+                {"label": f"z{k + 1}",
+                 "lambda_re": [float(v) for v in self.lam[:, k].real],
+                 "lambda_im": [float(v) for v in self.lam[:, k].imag],
+                 "kind": [str(v) for v in self.kinds[:, k]]}
+                for k in range(self.n)],
+            "events": [e.__dict__ for e in self.events],
+            "poles_lambda": [float(v) for v in self.poles],
+            "max_rel_radius": self.max_rel_radius,
+        }
+
+
+# ---------------------------------------------------------------------------
+# tracking
+# ---------------------------------------------------------------------------
+
+
+def _sample(beam: Beam, n: int, x: float) -> ZeroSet:
+    """Certified zeros at x; a sample exactly on a double root is nudged (1e-9 L)."""
+    try:
+        return zeros(beam, n, x)
+    except CertificationError:
+        for dx in (1e-9, -1e-9, 1e-7, -1e-7):
+            xx = min(max(x + dx * beam.length, 0.0), beam.length)
+            try:
+                return zeros(beam, n, xx)
+            except CertificationError:
+                continue
+        raise
+
+
+def _match(prev: np.ndarray, new: np.ndarray, floor: float) -> tuple[np.ndarray, float]:
+    from scipy.optimize import linear_sum_assignment
+
+    a, b = 1.0 / prev, 1.0 / new
+    cost = np.abs(a[:, None] - b[None, :]) / (np.maximum(np.abs(a)[:, None], np.abs(b)[None, :]) + floor)
+    rows, cols = linear_sum_assignment(cost)
+    perm = np.empty_like(cols)
+    perm[rows] = cols
+    return perm, float(cost[rows, cols].max())
+
+
+def track_loci(beam: Beam, n: int, points: int = 121, tol: float = 0.05, max_depth: int = 8,
+               progress: Callable[[int, int, float], None] | None = None,
+               events: bool = True) -> Loci:
+    """Track the n zero branches of (3.7) for x_j from 0 to L.
+
+    Parameters
+    ----------
+    beam : Beam
+    n : int
+        Number of flexible modes.
+    points : int
+        Initial uniform samples (>= 2); intervals are bisected (up to
+        ``max_depth`` times) until every branch moves by less than ``tol``
+        (relative, in α = 1/λ) between neighbouring samples.
+    progress : callable, optional
+        ``progress(k, total, x)`` after each initial sample.
+    events : bool
+        Locate the events (to ≥ 10 digits).
+    """
+    n = _check_mode_number(n, "n")
+    if isinstance(points, bool) or not isinstance(points, int) or points < 2:
+        raise ValueError(f"points must be an integer >= 2, got {points!r}")
+    xs0 = np.linspace(0.0, beam.length, points)
+    # α-roots are at least ~1/ω_n² in modulus except one passing through α = 0 (a zero
+    # through ∞); a floor of 0.1/ω_n² lets that one be matched by its absolute motion
+    floor = 0.1 / float(beam.omegas(n)[-1] ** 2)
+    samples: list[tuple[float, ZeroSet]] = []
+    for k, x in enumerate(xs0):
+        samples.append((float(x), _sample(beam, n, float(x))))
+        if progress is not None:
+            progress(k + 1, points, float(x))
+    # adaptive refinement
+    out_x = [samples[0][0]]
+    out_z = [samples[0][1]]
+    order = np.argsort(np.abs(1.0 / samples[0][1].lam))[::-1]
+    cur = samples[0][1].lam[order]
+    cur_k = np.array([samples[0][1].zeros[i].kind for i in order])
+    lam_rows, kind_rows = [cur], [cur_k]
+    worst = samples[0][1].max_rel_radius
+
+    def advance(xa, za_lam, xb, zb, depth):
+        nonlocal worst
+        perm, c = _match(za_lam, zb.lam, floor)
+        if c > tol and depth < max_depth:
+            xm = 0.5 * (xa + xb)
+            zm = _sample(beam, n, xm)
+            mid_lam = advance(xa, za_lam, xm, zm, depth + 1)
+            return advance(xm, mid_lam, xb, zb, depth + 1)
+        new = zb.lam[perm]
+        out_x.append(xb)
+        lam_rows.append(new)
+        kind_rows.append(np.array([zb.zeros[i].kind for i in perm]))
+        worst = max(worst, zb.max_rel_radius)
+        return new
+
+    for (xa, _za), (xb, zb) in zip(samples[:-1], samples[1:]):
+        cur = advance(xa, cur, xb, zb, 0)
+    ps = poles(beam, n).lam.real
+    loci = Loci(beam=beam, n=n, x=np.array(out_x), lam=np.array(lam_rows),
+                kinds=np.array(kind_rows), max_rel_radius=worst, poles=np.sort(ps))
+    if events:
+        loci.events = find_events(loci)
+    return loci
+
+
+# ---------------------------------------------------------------------------
+# events
+# ---------------------------------------------------------------------------
+
+
+def _gains_f64(beam: Beam, n: int, x: float) -> np.ndarray:
+    from .modes import mode_shape
+
+    return np.array([Phi(i) * mode_shape(i, x, beam.length) for i in range(1, n + 1)])
+
+
+def _gains_ball(beam: Beam, n: int, t):
+    from .modes import mode_shape_ball
+    from .zeros import modal_balls
+
+    _w2, Ph, _P, _o = modal_balls(beam, n, 160)
+    return [Ph[i - 1] * mode_shape_ball(i, t, 160) for i in range(1, n + 1)]
+
+
+_REL = 1e-12  # relative half-width of the certified brackets
+
+
+def _bracket(x: float, L: float) -> tuple[float, float]:
+    d = max(abs(x) * _REL, L * 1e-15)
+    return max(x - d, 0.0), min(x + d, L)
+
+
+def _locate(f: Callable[[float], float], a: float, b: float) -> float:
+    """Root of the float function f on [a, b] by Brent's method to full float64 accuracy."""
+    from scipy.optimize import brentq
+
+    return brentq(f, a, b, xtol=1e-300, rtol=4 * np.finfo(float).eps, maxiter=500)
+
+
+def _certify_sign_change(g_ball: Callable, x: float, L: float) -> bool:
+    """g (a ball function of t = x/L) has certainly opposite signs at x(1 ± 1e-12)."""
+    import flint
+
+    old = flint.ctx.prec
+    flint.ctx.prec = 160
+    try:
+        lo, hi = _bracket(x, L)
+        glo, ghi = g_ball(flint.arb(lo) / L), g_ball(flint.arb(hi) / L)
+        return bool((glo < 0 and ghi > 0) or (glo > 0 and ghi < 0))
+    finally:
+        flint.ctx.prec = old
+
+
+def _fmt(x: float) -> str:
+    return f"{x:.15g}"
+
+
+def sum_one_positions(beam: Beam, n: int, grid: int = 4001) -> list[Event]:
+    """All x ∈ [0, L] with Σ K_i(x) = 1 (a zero at infinity, Theorem 3.1 part 3).
+
+    Sign changes of Σ K_i − 1 on a grid, Brent refinement in float64, and a
+    certified sign change in ball arithmetic on x(1 ± 1e-12).
+    """
+    n = _check_mode_number(n, "n")
+    xs = np.linspace(0, beam.length, grid)
+    f = gain_sum(beam, n, xs) - 1.0
+    out = []
+    for k in np.nonzero(np.sign(f[:-1]) * np.sign(f[1:]) < 0)[0]:
+        root = _locate(lambda x: float(gain_sum(beam, n, x)) - 1.0, xs[k], xs[k + 1])
+        ok = _certify_sign_change(lambda t: sum(_gains_ball(beam, n, t)) - 1, root, beam.length)
+        direction = "above 1 (a zero enters the RHP through ∞)" if f[k] < 0 else "back below 1"
+        out.append(Event("zero at infinity", _fmt(root), f"Σ K_i = 1; Σ K_i goes {direction}", ok))
+    return out
+
+
+def pole_crossings(loci: Loci) -> list[Event]:
+    """Imaginary-axis zeros crossing invariant poles λ = −p_k².
+
+    At a crossing a_n(−p_k²) = 0, i.e. g(x) = 1 + p_k² Σ K_i(x)/(ω_i² − p_k²) = 0
+    (3.14 divided by Π(ω_i² − p_k²)); located by Brent, certified by a sign
+    change of g in ball arithmetic (p_k² from the certified poles).
+    """
+    beam, n = loci.beam, loci.n
+    w2 = beam.omegas(n) ** 2
+    out = []
+    ps = sorted(poles(beam, n, prec=160).zeros, key=lambda z: -z.mid.real)
+    w2b = None
+    for k, pz in enumerate(ps):
+        p2 = -pz.mid.real
+        g = (lambda p2: lambda x: 1.0 + p2 * float(np.sum(_gains_f64(beam, n, x) / (w2 - p2))))(p2)
+        for b in range(n):
+            col = loci.lam[:, b]
+            d = np.where(loci.kinds[:, b] == "imaginary-axis", col.real + p2, np.nan)
+            sgn = np.sign(d)
+            for j in np.nonzero((sgn[:-1] * sgn[1:]) < 0)[0]:
+                try:
+                    root = _locate(g, loci.x[j], loci.x[j + 1])
+                except ValueError:
+                    continue
+                if w2b is None:
+                    from .zeros import modal_balls
+
+                    w2b = modal_balls(beam, n, 160)[0]
+                pb = -pz.lam.real
+
+                def gb(t, pb=pb):
+                    K = _gains_ball(beam, n, t)
+                    return 1 + pb * sum(kk / (w - pb) for kk, w in zip(K, w2b))
+
+                ok = _certify_sign_change(gb, root, beam.length)
+                up = "upward" if d[j] > 0 else "downward"
+                out.append(Event("pole crossing", _fmt(root),
+                                 f"zero z{b + 1} crosses pole p{k + 1} = j{math.sqrt(p2):.6g} "
+                                 f"({up} along the jω-axis)", ok, lam=f"{-p2:.12g}"))
+    return out
+
+
+def _n_complex(beam: Beam, n: int, x: float) -> int:
+    zs = zeros(beam, n, x)
+    return sum(z.kind == "complex (quadruple)" for z in zs.zeros)
+
+
+def collisions(loci: Loci) -> list[Event]:
+    """Two real λ-roots meeting and leaving into the complex plane (or the reverse).
+
+    Located by Newton on the double-root conditions F = ∂F/∂λ = 0 of the
+    secular function F(λ, x) = 1 − ΣK_i + ΣK_iω_i²/(λ + ω_i²); certified by the
+    certified zero kinds on both sides of x(1 ± 1e-12): the number of complex
+    zeros changes by two there.
+    """
+    beam, n = loci.beam, loci.n
+    out = []
+    real = loci.kinds != "complex (quadruple)"
+    for j in range(len(loci.x) - 1):
+        became = np.nonzero(real[j] & ~real[j + 1])[0]
+        returned = np.nonzero(~real[j] & real[j + 1])[0]
+        for group, word in ((became, "leave the real λ-axis"), (returned, "return to the real λ-axis")):
+            if len(group) < 2:
+                continue
+            side = j if word.startswith("leave") else j + 1
+            pairs = [(a, b) for ai, a in enumerate(group) for b in group[ai + 1:]]
+            used: set = set()
+            for a, b in sorted(pairs, key=lambda ab: abs(loci.lam[side, ab[0]] - loci.lam[side, ab[1]])):
+                if a in used or b in used:
+                    continue
+                used |= {a, b}
+                lam0 = 0.5 * (loci.lam[side, a] + loci.lam[side, b]).real
+                x, lam, ok = _refine_collision(beam, n, loci.x[j], loci.x[j + 1], lam0)
+                where = "jω-axis" if lam0 < 0 else "real s-axis"
+                out.append(Event("collision", _fmt(x), f"z{a + 1}, z{b + 1} meet on the {where} and "
+                                 f"{word}", ok, lam=f"{lam:.12g}"))
+    return out
+
+
+def _refine_collision(beam, n, xa, xb, lam0):
+    from scipy.optimize import fsolve
+
+    w2 = beam.omegas(n) ** 2
+
+    def F(v):
+        lam, x = v
+        x = min(max(x, 0.0), beam.length)
+        K = _gains_f64(beam, n, x)
+        d = lam + w2
+        scale = abs(lam)
+        return [1 - K.sum() + np.sum(K * w2 / d), -np.sum(K * w2 / d**2) * scale]
+
+    sol, _info, _ier, _msg = fsolve(F, [lam0, 0.5 * (xa + xb)], full_output=True, xtol=1e-15)
+    lam, x = float(sol[0]), float(sol[1])
+    ok = False
+    width = abs(xb - xa)
+    # the solver's own flag is not needed: the certificate below decides
+    if min(xa, xb) - width <= x <= max(xa, xb) + width:
+        lo, hi = _bracket(x, beam.length)
+        try:
+            ok = abs(_n_complex(beam, n, lo) - _n_complex(beam, n, hi)) == 2
+        except CertificationError:
+            ok = False
+    return x, lam, ok
+
+
+def find_events(loci: Loci) -> list[Event]:
+    """All events of the loci, sorted by position."""
+    ev = sum_one_positions(loci.beam, loci.n)
+    ev += pole_crossings(loci)
+    ev += collisions(loci)
+    first = nmp_onset(loci.beam, loci.n)
+    if first is not None:
+        ev.append(first)
+    return sorted(ev, key=lambda e: (e.xf, EVENT_KINDS.index(e.kind)))
+
+
+def nmp_onset(beam: Beam, n: int, grid: int = 3001) -> Event | None:
+    """First x at which a non-minimum-phase zero appears (None if never on [0, L]).
+
+    The float64 stage is scanned on a grid (resolution L/(grid − 1)); the first
+    transition is bisected with *certified* zero sets to a bracket of relative
+    width 1e-12 with no right-half-plane zero at its left end and one at its
+    right end.  A zero can enter the right half plane only through ∞
+    (Σ K_i = 1) or by a collision of two imaginary-axis zeros, because
+    a_n(0) = Π ω_i² ≠ 0; the mechanism is reported.
+    """
+    from .zeros import approximate_roots
+
+    n = _check_mode_number(n, "n")
+    from .model import BeamModel
+
+    m = BeamModel(beam, n)
+    xs = np.linspace(0, beam.length, grid)
+    Kmat = np.stack([m.Phi[i - 1] * _mode_vec(i, xs, beam.length) for i in range(1, n + 1)], axis=-1)
+    lam = approximate_roots(m.omega**2, Kmat)
+    off = ~np.isfinite(lam).all(axis=1) | ((lam.real > 0) | (np.abs(lam.imag) > 1e-9 * np.abs(lam))).any(axis=1)
+    idx = np.nonzero(off)[0]
+    if idx.size == 0:
+        return None
+    k = int(idx[0])
+    a, b = float(xs[k - 1]), float(xs[k])
+
+    def nmp(x):
+        try:
+            return zeros(beam, n, x).n_nmp > 0
+        except CertificationError:  # Σ K_i = 1 to rounding: treat as the boundary
+            return gain_sum(beam, n, x) >= 1.0
+
+    if nmp(a) or not nmp(b):
+        raise CertificationError("NMP onset scan and certified zero sets disagree")
+    while b - a > _REL * b:
+        mid = 0.5 * (a + b)
+        if nmp(mid):
+            b = mid
+        else:
+            a = mid
+    x = 0.5 * (a + b)
+    s_a, s_b = gain_sum(beam, n, a) - 1, gain_sum(beam, n, b) - 1
+    how = "a zero through ∞ (Σ K_i = 1)" if s_a < 0 <= s_b else "a collision of two jω-axis zeros"
+    certified = True  # n_nmp certified 0 at a and > 0 at b (else CertificationError above)
+    return Event("first NMP", _fmt(x), f"first right-half-plane zero, by {how}; certified bracket "
+                 f"[{a:.15g}, {b:.15g}]", certified)
+
+
+def _mode_vec(i: int, xs: np.ndarray, L: float) -> np.ndarray:
+    from .modes import mode_shape
+
+    return mode_shape(i, xs, L)
+
+
+def interlacing_range(beam: Beam, n: int, grid: int = 3001) -> float:
+    """Largest x_d such that (3.12) holds on (0, x_d): the zeros stay interlaced.
+
+    (3.12) requires −ω_{i+1}² < p_i < −ω_i² (i < n) and p_n < −ω_n²: Theorem 3.1
+    part 2's "initial portion on the imaginary axis, upward from jω_i".  A root
+    leaves its interval only through ∞, through a collision, or across some
+    −ω_j² — and a_n(−ω_j²) = ω_j² K_j Π_{k≠j}(ω_k² − ω_j²) vanishes exactly
+    when φ_j(x) = 0.  Checked on a grid with certified zeros, then refined by
+    bisection on the first violation.
+    """
+    n = _check_mode_number(n, "n")
+    w2 = beam.omegas(n) ** 2
+
+    def holds(x):
+        if x == 0:
+            return True
+        try:
+            zs = zeros(beam, n, x)
+        except CertificationError:  # a zero at infinity (Σ K_i = 1): (3.12) fails there
+            return False
+        if any(z.kind != "imaginary-axis" for z in zs.zeros):
+            return False
+        p = np.sort(-zs.lam.real)  # = |p_i| ascending
+        lo_ok = (p > w2).all()
+        hi_ok = (p[:-1] < w2[1:]).all()
+        return bool(lo_ok and hi_ok)
+
+    xs = np.linspace(0, beam.length, grid)
+    prev = 0.0
+    for x in xs[1:]:
+        if not holds(float(x)):
+            a, b = prev, float(x)
+            for _ in range(45):
+                m = 0.5 * (a + b)
+                if holds(m):
+                    a = m
+                else:
+                    b = m
+            return 0.5 * (a + b)
+        prev = float(x)
+    return float(beam.length)
