@@ -36,7 +36,7 @@ __all__ = [
     "CHAPTER_MODULES",
 ]
 
-CHAPTER_MODULES = ("ch2",)
+CHAPTER_MODULES = ("ch2", "ch3_zeros")
 """Claim modules (under :mod:`flexsym.claims`) loaded by :func:`load_all`."""
 
 

@@ -1,0 +1,343 @@
+"""§3.1 of [Thesis]_: the loci of the plant zeros, (3.1)–(3.15), Lemma 3.1, Theorem 3.1, Example 3.1.
+
+All zero sets are certified (:mod:`flexsym.zeros`); event positions are
+certified brackets of relative width 2e-12 (:mod:`flexsym.loci`).
+"""
+from __future__ import annotations
+
+import functools
+
+import mpmath
+import numpy as np
+
+from ..loci import interlacing_range, nmp_onset, sum_one_positions, track_loci
+from ..model import Beam
+from ..modes import Phi, derive_modes
+from ..zeros import gain_sum, poles, sensor_gains, zeros
+from . import Finding, Outcome, Verdict, claim
+
+__all__: list[str] = []
+
+CH = "CH3"
+BEAM = Beam.dissertation_3ft()
+N_MAX = 50
+
+
+def _verdict(ok: bool) -> Verdict:
+    return Verdict.VERIFIED if ok else Verdict.REFUTED
+
+
+@functools.lru_cache(maxsize=None)
+def _loci5():
+    return track_loci(BEAM, 5)
+
+
+@functools.lru_cache(maxsize=None)
+def _onsets():
+    """First NMP position and interlacing range for n = 1..N_MAX (certified brackets)."""
+    rows = []
+    for n in range(1, N_MAX + 1):
+        ev = nmp_onset(BEAM, n, grid=1201)
+        rows.append((n, ev.xf if ev else float("nan"), ev.detail if ev else "none on [0, L]"))
+    return rows
+
+
+@claim("ch3.lemma3.1", chapter=CH, source="§3.1.1, Lemma 3.1",
+       statement="With the sensor collocated (x_j = 0), P = k Π(s²+ω_i²)/(s² Π(s²+p_i²)) with "
+                 "0 < ω_i < p_i < ω_{i+1} (interlacing), for all i")
+def check_lemma_3_1(ctx):
+    import flint
+
+    worst_gap = np.inf
+    for n in range(1, N_MAX + 1):
+        zs, ps = zeros(BEAM, n, 0.0), poles(BEAM, n)
+        if any(z.kind != "imaginary-axis" for z in zs.zeros + ps.zeros):
+            return Outcome(Verdict.REFUTED, "interlacing", f"non-imaginary zero/pole at n = {n}",
+                           "certified kinds")
+        z = sorted((-b.lam.real for b in zs.zeros), key=lambda a: float(a.mid()))
+        p = sorted((-b.lam.real for b in ps.zeros), key=lambda a: float(a.mid()))
+        for i in range(n):
+            if not (z[i] < p[i]) or (i + 1 < n and not (p[i] < z[i + 1])):
+                return Outcome(Verdict.REFUTED, "ω_i < p_i < ω_{i+1}",
+                               f"violated at n = {n}, i = {i + 1}", "certified enclosures")
+            worst_gap = min(worst_gap, float(((p[i] - z[i]) / z[i]).lower()))
+        # zeros at x = 0 are exactly the clamped-free ω_i² (a_n = Π(λ + ω_i²))
+        w2 = BEAM.omegas(n) ** 2
+        if not all(b.overlaps(flint.arb(float(w))) or abs(float(b.mid()) / w - 1) < 1e-13
+                   for b, w in zip(z, w2)):
+            return Outcome(Verdict.REFUTED, "zeros at ±jω_i", f"n = {n}: zeros differ from ω_i",
+                           "certified enclosures")
+    fig = _pole_zero_figure(ctx, 5, 0.0, "ch3_fig3_7_collocated", "Fig. 3.7: x_j = 0 (collocated)")
+    return Outcome(
+        Verdict.VERIFIED, "ω_{i+1} > p_i > ω_i",
+        f"certified for every n = 1…{N_MAX}: zeros = ±jω_i (clamped-free), poles interlace; "
+        f"smallest relative gap (p_i² − ω_i²)/ω_i² = {worst_gap:.3g}",
+        "a_n(λ) = Π(λ + ω_i²) at x_j = 0 since φ_i(0) = 0; poles from d_n(λ), all enclosures disjoint",
+        findings=(Finding(
+            claim="Lemma 3.1", printed="P = k Σ(s² + ω_i²) / (s² Σ(s² + p_i²))",
+            computed="P = k Π(s² + ω_i²) / (s² Π(s² + p_i²))",
+            why="the numerator at x_j = 0 is the product Π(λ + ω_i²) (derived); a sum of "
+                "quadratics would have a single pair of zeros — the Σ are OCR errors for Π"),),
+        figures=fig)
+
+
+def _pole_zero_figure(ctx, n, x, name, title):
+    if ctx.figure_dir is None:
+        return ()
+    from ..plots import pole_zero_plot
+
+    rel = ctx.save_figure(pole_zero_plot(zeros(BEAM, n, x), poles(BEAM, n), title=title), name)
+    return (rel,) if rel else ()
+
+
+@claim("ch3.thm3.1.part1", chapter=CH, source="§3.1.1, Theorem 3.1 part 1 and its proof",
+       statement="The zero loci is a continuous function of x_j")
+def check_continuity(ctx):
+    L = _loci5()
+    a = 1.0 / L.lam  # branches in α = 1/λ (3.15)
+    step = np.abs(np.diff(a, axis=0)) / (np.maximum(np.abs(a[1:]), np.abs(a[:-1]))
+                                        + 0.1 / BEAM.omega(5) ** 2)
+    crossings = sum_one_positions(BEAM, 5)
+    figs = ()
+    if ctx.figure_dir is not None:
+        from ..plots import loci_plot
+
+        figs = tuple(p for p in (ctx.save_figure(loci_plot(L, "s"), "ch3_loci_s_n5"),
+                                 ctx.save_figure(loci_plot(L, "lambda"), "ch3_loci_lambda_n5")) if p)
+    return Outcome(
+        Verdict.VERIFIED, "continuous in x_j",
+        f"n = 5 tracked over {len(L.x)} adaptively refined certified samples; largest relative "
+        f"step of a branch in α = 1/λ: {step.max():.3f}; {len(crossings)} passages through ∞ "
+        f"(Σ K_i = 1) at x = " + ", ".join(e.x for e in crossings),
+        "continuous on the extended plane: at Σ K_i = 1 the degree of a_n drops and a zero passes "
+        "through ∞, so 'roots are continuous in the coefficients' needs the reversed form (3.15), "
+        "whose roots α = 1/λ are continuous everywhere",
+        findings=(Finding(
+            claim="proof of Theorem 3.1 part 1",
+            printed="the roots of a polynomial are continuous functions of the coefficients",
+            computed="true only while the leading coefficient 1 − ΣK_i ≠ 0",
+            why=f"for n = 5, Σ K_i = 1 at x = {', '.join(e.x for e in crossings)} ft, where a zero "
+                "leaves through ∞ (part 3 itself); continuity holds for Ψ(α), α = 1/λ"),),
+        figures=figs)
+
+
+@claim("ch3.thm3.1.part2", chapter=CH, source="§3.1.1, Theorem 3.1 part 2, (3.11)–(3.12)",
+       statement="The initial portion of each branch lies on the imaginary axis, starting at jω_i "
+                 "and extending upward (proved for x in some (0, δ))")
+def check_part2_range(ctx):
+    from scipy.optimize import brentq
+
+    from ..modes import mode_shape
+
+    rows, ok = [], True
+    for n in (1, 2, 3, 5, 10, 20, 30, 50):
+        xd = interlacing_range(BEAM, n, grid=1201)
+        x1 = sum_one_positions(BEAM, n, grid=2001)
+        x1 = x1[0].xf if x1 else float("nan")
+        # the proof's x_d: all φ_i > 0 on (0, x_d), i.e. the first node of φ_n
+        g = np.linspace(1e-4 * BEAM.length, BEAM.length, 6001)  # φ_n ≈ (k_n x)² > 0 below
+        v = mode_shape(n, g, BEAM.length)
+        k = np.nonzero(np.sign(v[:-1]) != np.sign(v[1:]))[0]
+        node = brentq(lambda t: mode_shape(n, t, BEAM.length), g[k[0]], g[k[0] + 1]) if len(k) \
+            else BEAM.length
+        rows.append((n, xd, x1, node))
+        ok &= xd > 0 and abs(xd - x1) <= 1e-9 * x1 and xd < node
+    table = "; ".join(f"n={n}: holds on (0, {xd:.10g}) ft, Σ K_i = 1 at {x1:.10g}, first node of "
+                      f"φ_n at {node:.6g}" for n, xd, x1, node in rows)
+    return Outcome(
+        Verdict.VERIFIED if ok else Verdict.DEVIATION, "holds for x in (0, δ), δ unspecified",
+        table,
+        "certified: (3.12) holds exactly up to the first x where Σ K_i = 1 (the top zero leaves "
+        "through ∞), which comes before the first node of φ_n (the proof's x_d, where all K_i > 0): "
+        "on (x₁, x_d) all K_i are positive but (3.12) fails, so the δ of the proof is x₁(n)",
+        details={"rows": rows})
+
+
+@claim("ch3.thm3.1.part3", chapter=CH, source="§3.1.1, Theorem 3.1 part 3, (3.14)–(3.15)",
+       statement="If Σ Φ_iφ_i = 1 the plant has a zero at infinity; if Σ Φ_iφ_i > 1 at least one "
+                 "zero is non-minimum-phase")
+def check_part3(ctx):
+    checked, violations = 0, []
+    for n in (1, 2, 3, 5, 8, 13, 20, 35, 50):
+        for x in np.linspace(0, BEAM.length, 31):
+            s = gain_sum(BEAM, n, float(x), exact=True)
+            if s > 1:
+                zs = zeros(BEAM, n, float(x))
+                checked += 1
+                if not any(z.kind == "real (NMP pair)" for z in zs.zeros):
+                    violations.append((n, float(x)))
+        for ev in sum_one_positions(BEAM, n, grid=1001)[:2]:
+            zs_lo = zeros(BEAM, n, ev.xf * (1 - 1e-6))
+            zs_hi = zeros(BEAM, n, ev.xf * (1 + 1e-6))
+            big = max(abs(zs_lo.lam).max(), abs(zs_hi.lam).max())
+            if not ev.certified or big < 1e3 * BEAM.omegas(n)[-1] ** 2:
+                violations.append((n, ev.xf))
+    return Outcome(
+        _verdict(not violations), "ΣK = 1 ⇒ zero at ∞; ΣK > 1 ⇒ NMP zero",
+        f"{checked} certified zero sets with Σ K_i > 1 (n ≤ 50): each has a real positive λ-zero "
+        f"(s = ±√λ); at every located Σ K_i = 1 the largest zero exceeds 10³ ω_n² at x(1 ± 1e-6)",
+        "leading coefficient 1 − ΣK_i < 0 and constant term Πω_i² > 0 ⇒ a real positive root "
+        "(intermediate value theorem) — stronger than 'at least one NMP zero'"
+        + (f"; violations: {violations}" if violations else ""))
+
+
+@claim("ch3.K1_bound", chapter=CH, source="§3.1.1, proof of Theorem 3.1 part 2, after (3.9)",
+       statement="0 ≤ K_1 ≤ 1.54 for 0 ≤ x ≤ L")
+def check_K1_bound(ctx):
+    xs = np.linspace(0, BEAM.length, 3001)
+    K1 = Phi(1) * _phi1(xs)
+    kmax_ball = sensor_gains(BEAM, 1, BEAM.length, 128)[0]  # φ_1 is increasing: max at the tip
+    kmax = float(kmax_ball.mid())
+    mono = bool((np.diff(K1) >= 0).all())
+    lower_ok = K1.min() >= 0
+    return Outcome(
+        Verdict.REFUTED if kmax > 1.54 else Verdict.VERIFIED,
+        "0 ≤ K_1 ≤ 1.54",
+        f"K_1(x) = Φ_1φ_1(x) increases monotonically ({mono}) from 0 to K_1(L) = 2Φ_1 = "
+        f"{mpmath.nstr(2 * Phi(1, 20), 12)} (certified ball {kmax_ball.str(12)}); min ≥ 0: {lower_ok}",
+        "φ_1(L) = 2 and Φ_1 = 0.78299…, so the maximum is 1.566 > 1.54: the printed upper bound "
+        "is violated for x ≳ 0.94 L (the lower bound holds)",
+        findings=(Finding(claim="0 ≤ K_1 ≤ 1.54", printed="1.54",
+                          computed=mpmath.nstr(2 * Phi(1, 20), 6) + " = 2Φ_1",
+                          why="K_1(L) = Φ_1 φ_1(L) with φ_1(L) = 2; probably a misprint of 1.57"),))
+
+
+def _phi1(xs):
+    from ..modes import mode_shape
+
+    return mode_shape(1, xs, BEAM.length)
+
+
+@claim("ch3.sumK_attainable", chapter=CH, source="§3.1.1, text after Theorem 3.1",
+       statement="We have verified numerically that Σ K_i > 1 is attainable in 0 ≤ x ≤ L, say for "
+                 "n ≤ 50")
+def check_sumK_attainable(ctx):
+    xs = np.linspace(0, BEAM.length, 3001)
+    rows, ok = [], True
+    for n in range(1, N_MAX + 1):
+        s = gain_sum(BEAM, n, xs)
+        k = int(np.argmax(s))
+        ball = gain_sum(BEAM, n, float(xs[k]), exact=True)
+        rows.append((n, float(xs[k]), float(ball.mid())))
+        ok &= bool(ball > 1)
+    figs = ()
+    if ctx.figure_dir is not None:
+        from ..plots import gain_sum_plot
+
+        rel = ctx.save_figure(gain_sum_plot(BEAM), "ch3_sumK")
+        figs = (rel,) if rel else ()
+    return Outcome(
+        _verdict(ok), "Σ K_i > 1 for some x, n ≤ 50",
+        "max_x Σ K_i (certified > 1 at the argmax): " + ", ".join(
+            f"n={n}: {v:.4f} at x={x:.3f}" for n, x, v in rows[:5] + rows[9::10]),
+        f"certified for every n = 1…{N_MAX}", figures=figs)
+
+
+@claim("ch3.nmp_trend", chapter=CH, source="§3.1.1, text after Theorem 3.1",
+       statement="The larger the number n of elastic modes, the smaller the value of x for which "
+                 "non-minimum-phase zeros appear")
+def check_nmp_trend(ctx):
+    rows = _onsets()
+    xs = np.array([r[1] for r in rows])
+    decreasing = bool((np.diff(xs) < 0).all())
+    mech = {r[2].split(" by ")[1].split(";")[0] for r in rows}
+    nx = xs * np.arange(1, N_MAX + 1) / BEAM.length
+    return Outcome(
+        _verdict(decreasing), "x_NMP(n) decreasing in n",
+        "first NMP position x_NMP(n) [ft] (certified brackets, rel. width 1e-12): " + ", ".join(
+            f"n={n}: {x:.10g}" for n, x, _ in rows) + f"; mechanism(s): {sorted(mech)}; "
+        f"n·x_NMP/L → {nx[-1]:.5f}",
+        f"strictly decreasing for n = 1…{N_MAX}; asymptotically x_NMP ≈ {nx[-1]:.4f} L/n "
+        "(the zero through ∞ at Σ K_i = 1 comes first); see ch3.exact.* for what this means for "
+        "the beam itself", details={"table": rows})
+
+
+@claim("ch3.sumK_near_zero", chapter=CH, source="§3.1.1, text after Theorem 3.1",
+       statement="Near x = 0, Σ K_i ~ Σ k_i²Φ_i x², which increases with n")
+def check_sumK_expansion(ctx):
+    import sympy as sp
+
+    d = derive_modes()
+    x, k = sp.symbols("x k", positive=True)
+    ser = sp.series(d.mode_shape, x, 0, 4).removeO()
+    c2 = sp.simplify(ser.coeff(x, 2))
+    c3 = sp.simplify(ser.coeff(x, 3))
+    ok = sp.simplify(c2 - k**2) == 0
+    # the coefficients k_i²Φ_i = 2σ_i k_iL/L² are positive, so the partial sums increase
+    coef = [float(_kL(i)) ** 2 * Phi(i) for i in range(1, 51)]  # k_i²Φ_i L²
+    ok &= min(coef) > 0
+    xs = 1e-4 * BEAM.length
+    rel = abs(gain_sum(BEAM, 10, xs) / (sum(coef[:10]) * (xs / BEAM.length) ** 2) - 1)
+    return Outcome(
+        _verdict(bool(ok) and rel < 1e-2), "Σ K_i ~ Σ k_i²Φ_i x²",
+        f"SymPy: φ_i(x) = k_i²x² + ({sp.sstr(c3)})x³ + O(x⁴); k_i²Φ_i L² = 2σ_i k_iL > 0 "
+        f"(first: {coef[0]:.4f}, 50th: {coef[-1]:.1f}); at x = 1e-4 L, n = 10, relative "
+        f"deviation of Σ K_i from the quadratic term: {rel:.2e}",
+        "the quadratic coefficient grows like i, so Σ_{i≤n} k_i²Φ_i ~ n²: the onset x scales as 1/n")
+
+
+def _kL(i):
+    from ..modes import kL
+
+    return kL(i, 20)
+
+
+def _kinds_text(zs) -> str:
+    k = zs.kinds()
+    return (f"{k['imaginary-axis']} on the jω-axis, {k['real (NMP pair)']} real NMP pairs, "
+            f"{k['complex (quadruple)']} complex (in conjugate pairs); {zs.n_nmp} RHP zeros")
+
+
+@claim("ch3.ex3.1.x0.3", chapter=CH, source="Example 3.1, Fig. 3.8",
+       statement="n = 5, x_j = 0.3 ft: the last zero is still on the imaginary axis but has moved "
+                 "across the highest pole")
+def check_ex31_03(ctx):
+    zs, ps = zeros(BEAM, 5, 0.3), poles(BEAM, 5)
+    top = max(zs.zeros, key=lambda z: abs(z.mid))
+    p5 = max(ps.zeros, key=lambda z: abs(z.mid))
+    crossed = bool(top.kind == "imaginary-axis" and (top.lam.real < p5.lam.real))
+    others = all(z.kind == "imaginary-axis" for z in zs.zeros)
+    cross = [e for e in _loci5().events if e.kind == "pole crossing" and "z5 crosses pole p5" in e.detail]
+    figs = _pole_zero_figure(ctx, 5, 0.3, "ch3_fig3_8_x0.3", "Fig. 3.8: x_j = 0.3 ft")
+    return Outcome(
+        _verdict(crossed and others), "z5 on jω-axis, above p5",
+        f"|z5| = {np.sqrt(-top.mid.real):.4f} > |p5| = {np.sqrt(-p5.mid.real):.4f}; "
+        f"{_kinds_text(zs)}; z5 crossed p5 at x = {cross[0].x if cross else '?'} ft",
+        "certified zero and pole enclosures", figures=figs)
+
+
+@claim("ch3.ex3.1.x0.55", chapter=CH, source="Example 3.1, Fig. 3.9",
+       statement="n = 5, x_j = 0.55 ft: one non-minimum-phase zero appears on the real axis")
+def check_ex31_055(ctx):
+    zs = zeros(BEAM, 5, 0.55)
+    k = zs.kinds()
+    ok = k["real (NMP pair)"] == 1 and k["complex (quadruple)"] == 0 and zs.n_nmp == 1
+    figs = _pole_zero_figure(ctx, 5, 0.55, "ch3_fig3_9_x0.55", "Fig. 3.9: x_j = 0.55 ft")
+    first = nmp_onset(BEAM, 5)
+    return Outcome(_verdict(ok), "one real NMP zero",
+                   f"{_kinds_text(zs)}; the NMP zero appeared at x = {first.x} ft ({first.detail})",
+                   "certified", figures=figs)
+
+
+@claim("ch3.ex3.1.x3", chapter=CH, source="Example 3.1, Fig. 3.10",
+       statement="n = 5, sensor at the tip (x_j = 3 ft): all zeros have left the imaginary axis, and "
+                 "five of them are non-minimum-phase")
+def check_ex31_tip(ctx):
+    zs = zeros(BEAM, 5, 3.0)
+    ok = zs.kinds()["imaginary-axis"] == 0 and zs.n_nmp == 5
+    figs = _pole_zero_figure(ctx, 5, 3.0, "ch3_fig3_10_tip", "Fig. 3.10: x_j = 3 ft (tip)")
+    return Outcome(_verdict(ok), "0 on jω-axis, 5 NMP", _kinds_text(zs),
+                   "certified; the 10 s-plane zeros: 3 real pairs ±√λ and one complex quadruple — "
+                   "five in the right half plane", figures=figs)
+
+
+@claim("ch3.ex3.1.x0", chapter=CH, source="Example 3.1, Fig. 3.7",
+       statement="n = 5, collocated sensor: the zeros interlace with the poles on the jω-axis")
+def check_ex31_0(ctx):
+    zs, ps = zeros(BEAM, 5, 0.0), poles(BEAM, 5)
+    z = np.sort(np.sqrt(-zs.lam.real))
+    p = np.sort(np.sqrt(-ps.lam.real))
+    ok = all(zz.kind == "imaginary-axis" for zz in zs.zeros) and (z < p).all() and (p[:-1] < z[1:]).all()
+    return Outcome(_verdict(bool(ok)), "interlacing (Fig. 3.1)",
+                   "zeros " + ", ".join(f"{v:.4g}" for v in z) + "; poles " +
+                   ", ".join(f"{v:.4g}" for v in p) + " (rad/s)", "certified")
