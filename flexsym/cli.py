@@ -68,6 +68,115 @@ def _cmd_modes(args: argparse.Namespace) -> int:
     return 0
 
 
+def _beam_from_args(args: argparse.Namespace):
+    from .model import Beam
+
+    user = [args.length, args.EI, args.rho]
+    if any(v is not None for v in user):
+        if any(v is None for v in user):
+            raise _CliError("a user beam needs all of --length, --EI and --rho")
+        return Beam(length=args.length, EI=args.EI, rho=args.rho, name="user beam",
+                    unit=args.beam_unit)
+    return Beam.dissertation_3ft()
+
+
+def _position(beam, x: float, unit: str) -> float:
+    """Sensor position in the beam's own length unit."""
+    from .model import FT
+
+    if unit == "L":
+        v = x * beam.length
+    elif unit == beam.unit:
+        v = x
+    elif unit == "m" and beam.unit == "ft":
+        v = x / FT
+    elif unit == "ft" and beam.unit == "m":
+        v = x * FT
+    else:
+        raise _CliError(f"cannot convert --unit {unit} to the beam's unit {beam.unit}")
+    if not (0.0 <= v <= beam.length):
+        raise _CliError(f"--x {x} {unit} lies outside the beam [0, {beam.length} {beam.unit}]")
+    return v
+
+
+def _ball_json(box, digits: int) -> dict:
+    return {"re": box.real.mid().str(digits, radius=False),
+            "im": box.imag.mid().str(digits, radius=False) if not box.imag.is_zero() else "0"}
+
+
+def _zero_json(z, digits: int) -> dict:
+    s = z.s[0]
+    return {"lambda": _ball_json(z.lam, digits), "s": _ball_json(s, digits),
+            "radius": f"{float(z.lam.rad().upper()):.3e}",
+            "rel_radius": f"{z.rel_radius:.3e}", "kind": z.kind}
+
+
+def _cmd_zeros(args: argparse.Namespace) -> int:
+    from .modes import _check_digits, _check_mode_number
+    from .zeros import poles, zeros
+
+    n = _check_mode_number(args.modes, "--modes")
+    digits = _check_digits(args.digits, "--digits")
+    beam = _beam_from_args(args)
+    x = _position(beam, args.x, args.unit)
+    rel = min(1e-12, 10.0 ** (-digits))
+    zs = zeros(beam, n, x, rel_radius=rel, prec=max(128, int(3.4 * digits) + 32))
+    ps = poles(beam, n, rel_radius=rel, prec=max(128, int(3.4 * digits) + 32))
+    doc = {"beam": {"length": beam.length, "EI": beam.EI, "rho": beam.rho, "unit": beam.unit,
+                    "name": beam.name},
+           "modes": n, "x": x, "unit": beam.unit,
+           "leading_coefficient": zs.leading.str(12), "n_nmp": zs.n_nmp,
+           "certified_precision_bits": zs.prec,
+           "zeros": [_zero_json(z, digits) for z in zs.zeros],
+           "poles": [_zero_json(p, digits) for p in ps.zeros] + [
+               {"lambda": {"re": "0", "im": "0"}, "s": {"re": "0", "im": "0"}, "radius": "0",
+                "rel_radius": "0", "kind": "double pole at s = 0 (rigid body)"}]}
+    if args.format == "json":
+        json.dump(doc, sys.stdout, indent=1, ensure_ascii=False)
+        sys.stdout.write("\n")
+    else:
+        print(f"{beam.name}, n = {n} modes, sensor at x = {x:g} {beam.unit}: "
+              f"{zs.n_nmp} right-half-plane zeros; certified at {zs.prec} bits")
+        print(f"{'kind':<22} {'lambda = s^2':<44} {'s (principal root)':<44} rel.radius")
+        for z in doc["zeros"]:
+            lam = f"{z['lambda']['re']} + {z['lambda']['im']}j"
+            s = f"{z['s']['re']} + {z['s']['im']}j"
+            print(f"{z['kind']:<22} {lam:<44} {s:<44} {z['rel_radius']}")
+    if args.plot:
+        from .plots import pole_zero_plot
+
+        pole_zero_plot(zs, ps).savefig(args.plot, dpi=120)
+    return 0
+
+
+def _cmd_loci(args: argparse.Namespace) -> int:
+    from .loci import track_loci
+    from .modes import _check_mode_number
+
+    n = _check_mode_number(args.modes, "--modes")
+    if args.points < 2:
+        raise _CliError(f"--points must be >= 2, got {args.points}")
+    beam = _beam_from_args(args)
+    progress = None if args.quiet else _progress_printer()
+    loci = track_loci(beam, n, points=args.points,
+                      progress=(lambda k, tot, x: progress(k, tot, f"x = {x:.4g}")) if progress else None)
+    doc = loci.to_dict()
+    doc["unit"] = beam.unit
+    if args.format == "json":
+        json.dump(doc, sys.stdout, ensure_ascii=False)
+        sys.stdout.write("\n")
+    else:
+        print(f"{beam.name}, n = {n}: {len(loci.x)} certified samples "
+              f"(max relative radius {loci.max_rel_radius:.1e}); events:")
+        for e in loci.events:
+            print(f"  x = {e.x:<18} {e.kind:<17} {e.detail}{'' if e.certified else ' (NOT certified)'}")
+    if args.plot:
+        from .plots import loci_plot
+
+        loci_plot(loci, args.plane).savefig(args.plot, dpi=120)
+    return 0
+
+
 def _cmd_reproduce(args: argparse.Namespace) -> int:
     from . import claims as reg
 
@@ -106,6 +215,33 @@ def _parser() -> argparse.ArgumentParser:
     m.add_argument("--format", choices=("json", "table"), default="table")
     m.set_defaults(func=_cmd_modes)
 
+    def beam_options(q):
+        q.add_argument("--length", type=float, help="user beam: length L (default: the 3 ft beam)")
+        q.add_argument("--EI", type=float, help="user beam: bending rigidity")
+        q.add_argument("--rho", type=float, help="user beam: mass per unit length")
+        q.add_argument("--beam-unit", default="m", help="user beam: length unit (default m)")
+
+    z = sub.add_parser("zeros", help="certified zeros and poles for one sensor position")
+    z.add_argument("--modes", type=int, required=True, help="number n of flexible modes")
+    z.add_argument("--x", type=float, required=True, help="sensor position")
+    z.add_argument("--unit", choices=("ft", "m", "L"), default="ft",
+                   help="unit of --x: ft, m, or L (fraction of the length); default ft")
+    z.add_argument("--digits", type=int, default=15, help="significant digits (default 15)")
+    z.add_argument("--format", choices=("json", "table"), default="table")
+    z.add_argument("--plot", metavar="FILE", help="save the pole-zero pattern")
+    beam_options(z)
+    z.set_defaults(func=_cmd_zeros)
+
+    lo = sub.add_parser("loci", help="zero branches and events as the sensor moves from 0 to L")
+    lo.add_argument("--modes", type=int, required=True)
+    lo.add_argument("--points", type=int, default=121, help="initial samples (refined adaptively)")
+    lo.add_argument("--format", choices=("json", "table"), default="table")
+    lo.add_argument("--plot", metavar="FILE", help="save the loci figure")
+    lo.add_argument("--plane", choices=("s", "lambda"), default="s")
+    lo.add_argument("--quiet", action="store_true", help="no progress bar")
+    beam_options(lo)
+    lo.set_defaults(func=_cmd_loci)
+
     r = sub.add_parser("reproduce", help="check every registered claim and write the report")
     r.add_argument("--out", default="reproduce-out", help="output directory (default reproduce-out)")
     r.add_argument("--list", action="store_true", help="print the ledger of claims and exit")
@@ -120,11 +256,13 @@ def _parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``flexsym`` console script."""
+    from .zeros import CertificationError
+
     parser = _parser()
     args = parser.parse_args(argv)
     try:
         return args.func(args)
-    except (_CliError, ValueError) as exc:
+    except (_CliError, ValueError, CertificationError) as exc:
         print(f"flexsym {args.command}: error: {exc}", file=sys.stderr)
         return 2
 

@@ -94,3 +94,51 @@ def test_reproduce_list(capsys):
     rc, out, _ = _run(capsys, "reproduce", "--list", "--only", "CH2")
     assert rc == 0
     assert "ch2.k_values" in out and "ch2.eq2.17" in out
+
+
+def test_zeros_json_schema_and_certificate(capsys):
+    rc, out, err = _run(capsys, "zeros", "--modes", "5", "--x", "0.55", "--format", "json")
+    assert rc == 0, err
+    doc = json.loads(out)
+    assert set(doc) >= {"poles", "zeros", "n_nmp", "modes", "x"}
+    assert len(doc["zeros"]) == 5 and doc["n_nmp"] == 1
+    for z in doc["zeros"]:
+        assert set(z) >= {"lambda", "s", "radius", "kind"}
+        assert float(z["rel_radius"]) <= 1e-12
+        # s² = λ to the printed digits
+        s = complex(float(z["s"]["re"]), float(z["s"]["im"]))
+        lam = complex(float(z["lambda"]["re"]), float(z["lambda"]["im"]))
+        assert abs(s * s - lam) <= 1e-12 * abs(lam)
+
+
+def test_zeros_units_agree(capsys):
+    outs = []
+    for x, unit in (("0.9144", "m"), ("1", "L"), ("3", "ft")):
+        rc, out, _ = _run(capsys, "zeros", "--modes", "3", "--x", x, "--unit", unit, "--format", "json")
+        assert rc == 0
+        outs.append([z["lambda"]["re"][:10] for z in json.loads(out)["zeros"]])
+    assert outs[0] == outs[1] == outs[2]
+
+
+@pytest.mark.parametrize("argv, word", [
+    (["zeros", "--modes", "0", "--x", "0.1"], "--modes"),
+    (["zeros", "--modes", "3", "--x", "5"], "outside"),
+    (["zeros", "--modes", "3", "--x", "0.5", "--digits", "0"], "--digits"),
+    (["zeros", "--modes", "3", "--x", "0.5", "--length", "2"], "--EI"),
+    (["zeros", "--modes", "3", "--x", "0.5", "--length", "2", "--EI", "-1", "--rho", "1"], "EI"),
+    (["loci", "--modes", "2", "--points", "1"], "--points"),
+])
+def test_zeros_loci_bad_input(capsys, argv, word):
+    rc, _out, err = _run(capsys, *argv)
+    assert rc == 2 and word in err and len(err.strip().splitlines()) == 1
+
+
+def test_loci_json(capsys, tmp_path):
+    png = tmp_path / "loci.png"
+    rc, out, _ = _run(capsys, "loci", "--modes", "2", "--points", "21", "--quiet",
+                      "--format", "json", "--plot", str(png))
+    assert rc == 0 and png.stat().st_size > 1000
+    doc = json.loads(out)
+    assert len(doc["branches"]) == 2 and doc["events"]
+    assert {e["kind"] for e in doc["events"]} >= {"zero at infinity", "first NMP"}
+    assert all(e["certified"] for e in doc["events"])
