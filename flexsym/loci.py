@@ -461,37 +461,49 @@ def interlacing_range(beam: Beam, n: int, grid: int = 3001) -> float:
     part 2's "initial portion on the imaginary axis, upward from jω_i".  A root
     leaves its interval only through ∞, through a collision, or across some
     −ω_j² — and a_n(−ω_j²) = ω_j² K_j Π_{k≠j}(ω_k² − ω_j²) vanishes exactly
-    when φ_j(x) = 0.  Checked on a grid with certified zeros, then refined by
-    bisection on the first violation.
+    when φ_j(x) = 0.  The float64 stage is scanned on a grid; the first
+    violation is bisected with certified zero sets to relative width 1e-12
+    (the returned value is the midpoint of a certified bracket; grid
+    resolution L/(grid − 1)).
     """
+    from .model import BeamModel
+    from .zeros import approximate_roots
+
     n = _check_mode_number(n, "n")
-    w2 = beam.omegas(n) ** 2
+    m = BeamModel(beam, n)
+    w2 = m.omega**2
+
+    def ok_rows(lam):
+        real = np.isfinite(lam).all(axis=-1) & (np.abs(lam.imag) <= 1e-9 * np.abs(lam)).all(axis=-1) \
+            & (lam.real < 0).all(axis=-1)
+        p = np.sort(-lam.real, axis=-1)
+        return real & (p > w2).all(axis=-1) & (p[..., :-1] < w2[1:]).all(axis=-1)
+
+    xs = np.linspace(0, beam.length, grid)[1:]
+    Kmat = np.stack([m.Phi[i - 1] * _mode_vec(i, xs, beam.length) for i in range(1, n + 1)], axis=-1)
+    good = ok_rows(approximate_roots(w2, Kmat))
+    bad = np.nonzero(~good)[0]
+    if bad.size == 0:
+        return float(beam.length)
 
     def holds(x):
-        if x == 0:
-            return True
         try:
             zs = zeros(beam, n, x)
         except CertificationError:  # a zero at infinity (Σ K_i = 1): (3.12) fails there
             return False
         if any(z.kind != "imaginary-axis" for z in zs.zeros):
             return False
-        p = np.sort(-zs.lam.real)  # = |p_i| ascending
-        lo_ok = (p > w2).all()
-        hi_ok = (p[:-1] < w2[1:]).all()
-        return bool(lo_ok and hi_ok)
+        return bool(ok_rows(zs.lam[None, :])[0])
 
-    xs = np.linspace(0, beam.length, grid)
-    prev = 0.0
-    for x in xs[1:]:
-        if not holds(float(x)):
-            a, b = prev, float(x)
-            for _ in range(45):
-                m = 0.5 * (a + b)
-                if holds(m):
-                    a = m
-                else:
-                    b = m
-            return 0.5 * (a + b)
-        prev = float(x)
-    return float(beam.length)
+    k = int(bad[0])
+    a = float(xs[k - 1]) if k > 0 else 1e-9 * beam.length
+    b = float(xs[k])
+    if not holds(a) or holds(b):
+        raise CertificationError("interlacing scan and certified zero sets disagree")
+    while b - a > _REL * b:
+        mid = 0.5 * (a + b)
+        if holds(mid):
+            a = mid
+        else:
+            b = mid
+    return 0.5 * (a + b)
