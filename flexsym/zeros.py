@@ -10,8 +10,8 @@ of M).  The engine:
 1. **Float64 approximation without coefficients.**  Dividing by Π(λ + ω_i²),
    a_n = 0 ⟺ c + Σ K_i ω_i²/(λ + ω_i²) = 0 with c = 1 − ΣK_i, i.e. μ = −λ is an
    eigenvalue of the diagonal-plus-rank-one matrix diag(ω_i²) + (1/c) u vᵀ,
-   u_i = ω_i, v_i = K_i ω_i.  Batched LAPACK over all sensor positions, then two
-   Newton steps on the secular function.  No polynomial coefficient is ever
+   u_i = ω_i, v_i = K_i ω_i.  Batched LAPACK over all sensor positions.  No
+   polynomial coefficient is ever
    formed in float64 (they span ~10³⁰⁰ at n = 50, where ``numpy.roots``
    overflows).
 2. **Certification in ball arithmetic (python-flint).**  a_n is built as an
@@ -257,7 +257,7 @@ def _denominator_poly(beam: Beam, n: int, prec: int):
 # ---------------------------------------------------------------------------
 
 
-def approximate_roots(omega2: np.ndarray, K: np.ndarray, newton_steps: int = 2) -> np.ndarray:
+def approximate_roots(omega2: np.ndarray, K: np.ndarray, newton_steps: int = 0) -> np.ndarray:
     """Float64 zeros of a_n(λ) from the diagonal-plus-rank-one eigenproblem.
 
     Parameters
@@ -266,6 +266,13 @@ def approximate_roots(omega2: np.ndarray, K: np.ndarray, newton_steps: int = 2) 
         ω_i².
     K : (..., n) array
         Gains K_i, any leading batch shape.
+
+    newton_steps : int
+        Optional float64 Newton polish on the secular function.  Off by default:
+        near the largest zeros its terms cancel and the polish can *lose*
+        accuracy (measured at n = 50: 2.5e-15 → 5e-7 relative); the
+        eigenvalues themselves are good to ~1e-15 and the certificate polishes
+        in ball arithmetic.
 
     Returns
     -------

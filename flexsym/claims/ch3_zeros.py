@@ -190,13 +190,17 @@ def check_K1_bound(ctx):
     kmax = float(kmax_ball.mid())
     mono = bool((np.diff(K1) >= 0).all())
     lower_ok = K1.min() >= 0
+    from scipy.optimize import brentq
+
+    x_viol = brentq(lambda x: Phi(1) * float(_phi1(x)) - 1.54, 0.5 * BEAM.length, BEAM.length,
+                    xtol=1e-14)
     return Outcome(
         Verdict.REFUTED if kmax > 1.54 else Verdict.VERIFIED,
         "0 ≤ K_1 ≤ 1.54",
         f"K_1(x) = Φ_1φ_1(x) increases monotonically ({mono}) from 0 to K_1(L) = 2Φ_1 = "
         f"{mpmath.nstr(2 * Phi(1, 20), 12)} (certified ball {kmax_ball.str(12)}); min ≥ 0: {lower_ok}",
-        "φ_1(L) = 2 and Φ_1 = 0.78299…, so the maximum is 1.566 > 1.54: the printed upper bound "
-        "is violated for x ≳ 0.94 L (the lower bound holds)",
+        f"φ_1(L) = 2 and Φ_1 = 0.78299…, so the maximum is 1.566 > 1.54: the printed upper bound "
+        f"is violated for x > {x_viol:.6f} ft = {x_viol / BEAM.length:.4f} L (the lower bound holds)",
         findings=(Finding(claim="0 ≤ K_1 ≤ 1.54", printed="1.54",
                           computed=mpmath.nstr(2 * Phi(1, 20), 6) + " = 2Φ_1",
                           why="K_1(L) = Φ_1 φ_1(L) with φ_1(L) = 2; probably a misprint of 1.57"),))
