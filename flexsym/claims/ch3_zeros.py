@@ -177,7 +177,9 @@ def check_part3(ctx):
         f"{checked} certified zero sets with Σ K_i > 1 (n ≤ 50): each has a real positive λ-zero "
         f"(s = ±√λ); at every located Σ K_i = 1 the largest zero exceeds 10³ ω_n² at x(1 ± 1e-6)",
         "leading coefficient 1 − ΣK_i < 0 and constant term Πω_i² > 0 ⇒ a real positive root "
-        "(intermediate value theorem) — stronger than 'at least one NMP zero'"
+        "(intermediate value theorem) — stronger than 'at least one NMP zero'. The converse is "
+        f"false: n = 5, x = 1.3 ft has Σ K_i = {gain_sum(BEAM, 5, 1.3):.3f} < 1 and "
+        f"{zeros(BEAM, 5, 1.3).n_nmp} right-half-plane zeros"
         + (f"; violations: {violations}" if violations else ""))
 
 
