@@ -6,6 +6,7 @@ library.  Bad input exits with status 2 and a one-line message (no traceback).
 from __future__ import annotations
 
 import argparse
+import importlib
 import json
 import sys
 import time
@@ -13,6 +14,9 @@ from pathlib import Path
 from typing import Sequence
 
 __all__ = ["main"]
+
+_PLUGINS = ("leadlag",)
+"""Modules ``flexsym.cli_<name>`` whose ``register(subparsers)`` adds a subcommand."""
 
 
 class _CliError(Exception):
@@ -241,6 +245,9 @@ def _parser() -> argparse.ArgumentParser:
     lo.add_argument("--quiet", action="store_true", help="no progress bar")
     beam_options(lo)
     lo.set_defaults(func=_cmd_loci)
+
+    for name in _PLUGINS:  # chapter subcommands, each in its own module
+        importlib.import_module(f"flexsym.cli_{name}").register(sub)
 
     r = sub.add_parser("reproduce", help="check every registered claim and write the report")
     r.add_argument("--out", default="reproduce-out", help="output directory (default reproduce-out)")

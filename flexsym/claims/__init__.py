@@ -36,7 +36,7 @@ __all__ = [
     "CHAPTER_MODULES",
 ]
 
-CHAPTER_MODULES = ("ch2", "ch3_zeros")
+CHAPTER_MODULES = ("ch2", "ch3_zeros", "ch3_leadlag")
 """Claim modules (under :mod:`flexsym.claims`) loaded by :func:`load_all`."""
 
 

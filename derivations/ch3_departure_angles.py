@@ -1,0 +1,76 @@
+"""Departure angles of the root locus: Definition 3.1, Lemmas 3.3–3.5, Theorem 3.3.
+
+This is §3.3.2 of [Thesis] (the dissertation *Robust Control of Flexible Structures*,
+``shared/seeds/000_42def49a44f32580.txt``), equations (3.38)–(3.41).
+
+SymPy (:func:`flexsym.leadlag.derive_departure_angles`) derives the angle at which the
+branch of the root locus of K b(s)/a(s) leaves a simple open-loop pole — by implicit
+differentiation of a + sigma K b = 0 (both signs of feedback) and from the angle
+condition — and its form at a pole jP_k of a plant of class (3.38) under a compensator
+(3.41): x^k = -pi/2 + pi (N_Z - N_P) + sum(theta - alpha), i.e. +-pi/2 + sum(theta - alpha)
+of Theorem 3.3.  The derived forms are compared with the printed ones of Lemmas 3.3-3.5
+(zero differences; the two that differ are OCR/typesetting errors recorded as findings).
+Writes ``build/derivations/ch3_departure_angles.tex`` and compiles it when a TeX engine
+is present.  Exit status 1 if a derivation step fails (not if a printed form differs).
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import sympy as sp
+
+from flexsym.latex import LatexDocument, compile_pdf, tex_engine
+from flexsym.leadlag import derive_departure_angles
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def build() -> LatexDocument:
+    """Assemble the document; each check is recorded with :meth:`LatexDocument.verdict`."""
+    doc = LatexDocument("Departure angles of generalized lead-lag loops",
+                        "Section 3.3.2, Definition 3.1, Lemmas 3.3-3.5, Theorem 3.3 of [Thesis]")
+    d = derive_departure_angles()
+    doc.section("Derivation")
+    doc.text("Near a simple pole p, a(s) = (s - p) A(s) with A(p) != 0; sigma = 1 is negative, "
+             "sigma = -1 positive unity feedback.")
+    for title, obj in d.steps:
+        doc.text(title + ":")
+        doc.equation(obj)
+    doc.section("Steps proved")
+    for name, ok in d.checks.items():
+        doc.verdict(name, ok)
+    doc.section("Reduced forms (negative feedback)")
+    doc.text("Sets j = 0, 2, ... (N_Z - N_P = 1):")
+    doc.equation(sp.Eq(sp.Symbol("x^k"), d.theorem["even"]))
+    doc.text("Sets j = 1, 3, ... (N_Z - N_P = 0):")
+    doc.equation(sp.Eq(sp.Symbol("x^k"), d.theorem["odd"]))
+    doc.section("Printed forms compared (True: zero difference)")
+    for key, expr in d.printed.items():
+        doc.text(key + ":")
+        doc.equation(sp.Eq(sp.Symbol("x_printed"), expr))
+    for key, ok in d.comparisons.items():
+        doc.text(f"{key}: {'equal' if ok else 'DIFFERS'}")
+    return doc
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--out", type=Path, default=ROOT / "build" / "derivations")
+    args = p.parse_args(argv)
+    doc = build()
+    tex = doc.write(args.out / "ch3_departure_angles.tex")
+    print(f"wrote {tex}")
+    if tex_engine() is None:
+        print("no TeX engine (latexmk/pdflatex) installed: PDF not compiled")
+    else:
+        print(f"compiled {compile_pdf(tex)}")
+    failed = [name for name, ok in doc.verdicts if not ok]
+    for name in failed:
+        print(f"FAILED: {name}", file=sys.stderr)
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,1113 @@
+"""Generalized lead-lag compensation, §3.3 of [Thesis]_: (3.38)–(3.41), Definition 3.1,
+Lemmas 3.3–3.5, Theorem 3.3 and the design procedure of §3.3.3.
+
+Contents
+--------
+* :func:`derive_departure_angles` — SymPy derives the departure angle of the
+  root-locus branch that leaves a simple open-loop pole of K·b(s)/a(s), from
+  the characteristic equation a + σKb = 0 (σ = +1: negative feedback, σ = −1:
+  positive feedback) and, equivalently, from the angle condition; then the
+  form it takes at a pole ±jP_k of a plant of class (3.38) under a compensator
+  (3.41): x^k = −π/2 + π(N_Z − N_P) + Σ(θ_i^k − α_i^k), i.e. ±π/2 + Σ(θ − α)
+  of Theorem 3.3.
+* :func:`departure_angles`, :func:`k_stability` — numerics of Definition 3.1:
+  per open-loop pole, does its branch enter the open left half plane for
+  K ∈ (0, K₀), and K₀.  Multiple poles (the rigid-body double pole at s = 0)
+  by the Puiseux expansion s − p = (−g₀K)^{1/2} − g₁K/2 + O(K^{3/2}).
+* :func:`classify_plant`, :func:`classify_beam` — membership of class (3.38):
+  r and n_1 < … < n_r.
+* :class:`GeneralizedLeadLag` (3.41), :func:`theorem33_conditions`,
+  :func:`design_leadlag` (§3.3.3 steps 1–4), :func:`choose_gain`,
+  :func:`closed_loop_poles`, :func:`frequency_drop_margin`.
+* Figures: :func:`root_locus_plot` (departure-angle arrows, Figs. 3.20–3.21),
+  :func:`bode_plot` (Figs. 3.22–3.27), :func:`step_plot` (Fig. 3.28).
+
+Conventions
+-----------
+The open loop is L(s) = K·c·Π(s − z_i)/Π(s − p_j) with K > 0 and a real
+``gain`` c ≠ 0; Definition 3.1 takes b, a monic and c = 1.  Angles are in
+radians, wrapped to (−π, π].  A compensator factor (s + Z) of (3.39)–(3.41)
+has its zero at s = −Z; θ is the phase of a compensator zero seen from the
+plant pole, arg(jP_k + Z), and α that of a compensator pole (the notation of
+Theorem 3.3).
+
+References
+----------
+.. [Thesis] ``shared/seeds/000_42def49a44f32580.txt``.
+"""
+from __future__ import annotations
+
+import functools
+import math
+from dataclasses import dataclass, field
+from typing import Sequence
+
+import numpy as np
+import sympy as sp
+
+__all__ = [
+    "DepartureDerivation",
+    "derive_departure_angles",
+    "departure_angle_function",
+    "OpenLoop",
+    "departure_angles",
+    "numerical_departure_angle",
+    "random_plant",
+    "PoleStability",
+    "k_stability",
+    "crossing_gains",
+    "PlantClass",
+    "classify_plant",
+    "classify_beam",
+    "GeneralizedLeadLag",
+    "theorem33_conditions",
+    "rigid_body_slope",
+    "closed_loop_poles",
+    "min_damping",
+    "choose_gain",
+    "DesignResult",
+    "design_leadlag",
+    "frequency_drop_margin",
+    "root_locus_plot",
+    "bode_plot",
+    "step_plot",
+]
+
+
+def _wrap(a):
+    """Angle(s) wrapped to (−π, π]."""
+    a = np.asarray(a, dtype=float)
+    w = np.mod(a + np.pi, 2 * np.pi) - np.pi
+    w = np.where(w <= -np.pi, w + 2 * np.pi, w)
+    return w if w.ndim else float(w)
+
+
+# --------------------------------------------------------------------------
+# symbolic derivation
+# --------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class DepartureDerivation:
+    """Steps and results of :func:`derive_departure_angles`.
+
+    Attributes
+    ----------
+    steps : list of (str, sympy object)
+        Readable derivation steps (for LaTeX).
+    velocity : sympy.Expr
+        ds/dK at K = 0, s = p, from implicit differentiation of a + σKb = 0.
+    general : sympy.Expr
+        Departure angle φ = arg(−σ) + Σ arg(p − z_i) − Σ_{j≠} arg(p − p_j).
+    jw_axis : sympy.Expr
+        The angle at a pole jP_k of class (3.38) in terms of the counts
+        N_Z (plant zero pairs below P_k), N_P (other plant pole pairs below
+        P_k) and the compensator phases Σθ − Σα, before reduction mod 2π.
+    theorem : dict
+        ``"even"``/``"odd"``: the reduced forms for the sets j = 0, 2, …
+        (N_Z − N_P = 1) and j = 1, 3, … (N_Z − N_P = 0), negative feedback.
+    printed : dict
+        The printed forms of Lemmas 3.3–3.5 and Theorem 3.3 (as read from the
+        OCR), in the same symbols.
+    checks : dict
+        Each step of the derivation proved (zero difference, mod 2π where stated).
+    comparisons : dict
+        Derived vs printed forms (True: zero difference).  Lemma 3.3 as printed
+        swaps the labels θ/α, Lemma 3.5 has the sign of (α − θ) reversed.
+    """
+
+    steps: list
+    velocity: sp.Expr
+    general: sp.Expr
+    jw_axis: sp.Expr
+    theorem: dict
+    printed: dict
+    checks: dict
+    comparisons: dict
+
+
+@functools.lru_cache(maxsize=None)
+def derive_departure_angles() -> DepartureDerivation:
+    """Derive the departure angle of a root-locus branch (Definition 3.1, Theorem 3.3 of [Thesis]_).
+
+    1. F(s, K) = (s − p)A(s) + σK b(s), A(p) ≠ 0 (p a simple pole).  Implicit
+       differentiation: ds/dK = −F_K/F_s → −σ b(p)/A(p) at (p, 0); the branch
+       leaves p along s ≈ p − σK b(p)/A(p), so its angle is
+       arg(−σ) + arg b(p) − arg A(p).
+    2. The angle condition arg(K b(s)/a(s)) = arg(−1/σ) on the locus, with
+       s = p + ε e^{jφ} and a(s) = ε e^{jφ} (A(p) + O(ε)), gives the same φ
+       (checked as a zero difference mod 2π).
+    3. At s = jP_k of (3.38): each plant zero pair ±jZ_m contributes
+       arg(j(P_k − Z_m)) + arg(j(P_k + Z_m)) = π if Z_m < P_k and 0 if
+       Z_m > P_k; each other pole pair the same with a minus sign; the
+       conjugate pole −jP_k contributes −π/2 and the double pole at 0
+       contributes −π.  SymPy evaluates each arg on positive symbols.
+    """
+    s, K, p = sp.symbols("s K p")
+    sigma = sp.Symbol("sigma")
+    A, b = sp.Function("A"), sp.Function("b")
+    F = (s - p) * A(s) + sigma * K * b(s)
+    dsdK = -sp.diff(F, K) / sp.diff(F, s)
+    velocity = sp.simplify(dsdK.subs(K, 0).subs(s, p))
+    checks = {"ds/dK at K=0 equals -sigma b(p)/A(p)":
+              sp.simplify(velocity - (-sigma * b(p) / A(p))) == 0}
+
+    # general form with concrete counts (3 zeros, 4 poles) of symbols: the argument of a
+    # product is the sum of the arguments modulo 2π; check numerically at random points
+    z = sp.symbols("z1:4")
+    q = sp.symbols("p2:5")
+    bp = sp.Mul(*[p - zi for zi in z])
+    Ap = sp.Mul(*[p - qi for qi in q])
+    phi_sym = sp.Symbol("phi")
+    general = {}
+    for sg in (1, -1):
+        general[sg] = sp.arg(-sg) + sum(sp.arg(p - zi) for zi in z) - sum(sp.arg(p - qi) for qi in q)
+    rng = np.random.default_rng(0)
+    ok_general = ok_angle = True
+    f_vel = sp.lambdify((p, *z, *q, sigma), velocity.subs({b(p): bp, A(p): Ap}), "mpmath")
+    f_gen = {sg: sp.lambdify((p, *z, *q), general[sg], "mpmath") for sg in (1, -1)}
+    import mpmath
+
+    for _ in range(40):
+        vals = [complex(*rng.normal(size=2)) for _ in range(1 + len(z) + len(q))]
+        for sg in (1, -1):
+            v = f_vel(*vals, sg)
+            d = float(mpmath.arg(v)) - float(f_gen[sg](*vals))
+            ok_general &= abs(math.remainder(d, 2 * math.pi)) < 1e-12
+            # angle condition: arg b(p) − φ − arg A(p) = arg(−1/σ) for φ = departure angle
+            bpv = complex(sp.lambdify((p, *z), bp)(*vals[:1 + len(z)]))
+            Apv = complex(sp.lambdify((p, *q), Ap)(vals[0], *vals[1 + len(z):]))
+            phi = float(f_gen[sg](*vals))
+            res = np.angle(bpv) - phi - np.angle(Apv) - np.angle(-1.0 / sg)
+            ok_angle &= abs(math.remainder(res, 2 * math.pi)) < 1e-12
+    checks["arg of ds/dK equals arg(-sigma) + sum arg(p - z_i) - sum arg(p - p_j) (mod 2 pi)"] = bool(ok_general)
+    checks["angle condition at s = p + eps e^{j phi} gives the same phi (mod 2 pi)"] = bool(ok_angle)
+
+    # jω-axis pole of (3.38): per-pair contributions on positive symbols
+    P, Zm, d = sp.symbols("P_k Z_m d", positive=True)
+    below_zero_pair = sp.arg(sp.I * d) + sp.arg(sp.I * (2 * Zm + d))   # Z_m = P_k − d
+    above_zero_pair = sp.arg(sp.I * (-d)) + sp.arg(sp.I * (2 * P + d))  # Z_m = P_k + d
+    conj_pole = sp.arg(2 * sp.I * P)
+    origin_double = 2 * sp.arg(sp.I * P)
+    checks["zero pair below P_k contributes pi"] = sp.simplify(below_zero_pair - sp.pi) == 0
+    checks["zero pair above P_k contributes 0"] = sp.simplify(above_zero_pair) == 0
+    checks["conjugate pole -jP_k contributes pi/2"] = sp.simplify(conj_pole - sp.pi / 2) == 0
+    checks["double pole at 0 contributes pi"] = sp.simplify(origin_double - sp.pi) == 0
+    NZ, NP = sp.symbols("N_Z N_P", integer=True, nonnegative=True)
+    theta, alpha = sp.symbols("Sigma_theta Sigma_alpha", real=True)
+    jw = sp.pi + NZ * below_zero_pair - conj_pole - NP * below_zero_pair - origin_double + theta - alpha
+    jw = sp.simplify(jw)
+    even = sp.simplify(jw.subs({NZ: NP + 1}))
+    odd = sp.simplify(jw.subs({NZ: NP}))
+    checks["N_Z - N_P = 1: x = pi/2 + sum(theta - alpha)"] = sp.simplify(even - (sp.pi / 2 + theta - alpha)) == 0
+    checks["N_Z - N_P = 0: x = -pi/2 + sum(theta - alpha)"] = sp.simplify(odd - (-sp.pi / 2 + theta - alpha)) == 0
+
+    # printed forms (Theorem 3.3 and Lemmas 3.3–3.5) in the same symbols
+    th, al, ths, als = sp.symbols("theta alpha theta^* alpha^*", real=True)
+    printed = {
+        "Theorem 3.3, j even": sp.pi / 2 + theta - alpha,
+        "Theorem 3.3, j odd": -sp.pi / 2 + theta - alpha,
+        # Lemma 3.3: "θ and α are the phases of the pole and the zero of the lead"
+        "Lemma 3.3 (theta = pole phase, alpha = zero phase)": th - al + sp.pi / 2,
+        # Lemma 3.4 and 3.5: α, α*, θ, θ* the phases of Z, Z*, P, P*
+        "Lemma 3.4": sp.pi / 2 + (al - th) + (als - ths),
+        "Lemma 3.5": -sp.pi / 2 - (al - th) - (als - ths),
+    }
+    derived = {  # the same quantities from `even` / `odd` with the lemma's labels
+        "Lemma 3.3 (theta = pole phase, alpha = zero phase)": even.subs({theta: al, alpha: th}),
+        "Lemma 3.4": even.subs({theta: al + als, alpha: th + ths}),
+        "Lemma 3.5": odd.subs({theta: al + als, alpha: th + ths}),
+    }
+    comparisons = {key: bool(sp.simplify(expr - printed[key]) == 0) for key, expr in derived.items()}
+    # the printed forms after the corrections recorded as findings
+    comparisons["Lemma 3.3 with the labels swapped (theta = zero phase)"] = bool(
+        sp.simplify(even.subs({theta: th, alpha: al}) - (th - al + sp.pi / 2)) == 0)
+    comparisons["Lemma 3.5 with the sign of (alpha - theta) reversed"] = bool(
+        sp.simplify(derived["Lemma 3.5"] - (-sp.pi / 2 + (al - th) + (als - ths))) == 0)
+    steps = [
+        ("characteristic equation near a simple pole p", sp.Eq(F, 0)),
+        ("implicit differentiation at K = 0", sp.Eq(sp.Symbol("ds/dK"), velocity)),
+        ("departure angle, negative feedback (sigma = 1)", sp.Eq(phi_sym, general[1])),
+        ("departure angle, positive feedback (sigma = -1)", sp.Eq(phi_sym, general[-1])),
+        ("zero pair below P_k (Z_m = P_k - d)", sp.Eq(sp.Symbol("c_below"), below_zero_pair)),
+        ("zero pair above P_k (Z_m = P_k + d)", sp.Eq(sp.Symbol("c_above"), above_zero_pair)),
+        ("pole jP_k of (3.38)", sp.Eq(sp.Symbol("x^k"), jw)),
+    ]
+    return DepartureDerivation(steps=steps, velocity=velocity, general=general[1], jw_axis=jw,
+                               theorem={"even": even, "odd": odd}, printed=printed,
+                               checks=checks, comparisons=comparisons)
+
+
+@functools.lru_cache(maxsize=None)
+def departure_angle_function(n_zeros: int, n_poles: int, feedback: int = -1):
+    """Lambdified departure angle φ(p, z_1…z_m, p_2…p_n) for a simple pole p.
+
+    Built from the SymPy expression arg(−σ) + Σ arg(p − z_i) − Σ arg(p − p_j)
+    derived in :func:`derive_departure_angles` (σ = −``feedback``); returns a
+    NumPy function (not wrapped).
+    """
+    if feedback not in (-1, 1):
+        raise ValueError("feedback must be -1 (negative) or +1 (positive)")
+    sigma = -feedback
+    p = sp.Symbol("p")
+    z = sp.symbols(f"z1:{n_zeros + 1}") if n_zeros else ()
+    q = sp.symbols(f"q2:{n_poles + 1}") if n_poles > 1 else ()
+    expr = sp.arg(sp.Integer(-sigma)) + sum(sp.arg(p - zi) for zi in z) - sum(sp.arg(p - qi) for qi in q)
+    return sp.lambdify((p, *z, *q), expr, "numpy")
+
+
+# --------------------------------------------------------------------------
+# open loop, departure angles, k-stability
+# --------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class OpenLoop:
+    """L(s) = gain·Π(s − z_i)/Π(s − p_j); the loop gain K > 0 multiplies it.
+
+    ``feedback = -1`` is the unity negative feedback of Definition 3.1
+    (characteristic polynomial a + K·gain·b).
+    """
+
+    zeros: tuple
+    poles: tuple
+    gain: float = 1.0
+    feedback: int = -1
+
+    def __post_init__(self) -> None:
+        z = tuple(complex(v) for v in np.atleast_1d(np.asarray(self.zeros, dtype=complex)))
+        p = tuple(complex(v) for v in np.atleast_1d(np.asarray(self.poles, dtype=complex)))
+        if len(p) <= len(z):
+            raise ValueError("Definition 3.1 needs deg a > deg b (strictly proper open loop)")
+        if not (np.isfinite(self.gain) and self.gain != 0):
+            raise ValueError("gain must be finite and non-zero")
+        if self.feedback not in (-1, 1):
+            raise ValueError("feedback must be -1 or +1")
+        object.__setattr__(self, "zeros", z)
+        object.__setattr__(self, "poles", p)
+        object.__setattr__(self, "gain", float(self.gain))
+
+    @classmethod
+    def from_tf(cls, tf, feedback: int = -1) -> "OpenLoop":
+        """From a python-control SISO TransferFunction (zeros/poles from its polynomials)."""
+        num = np.trim_zeros(np.asarray(tf.num[0][0], dtype=float), "f")
+        den = np.trim_zeros(np.asarray(tf.den[0][0], dtype=float), "f")
+        return cls(tuple(np.roots(num)), tuple(np.roots(den)), num[0] / den[0], feedback)
+
+    @property
+    def sigma(self) -> float:
+        """σ·sign(gain): the characteristic polynomial is a + σ|gain|K b."""
+        return -self.feedback * math.copysign(1.0, self.gain)
+
+    def char_poly(self, K: float) -> np.ndarray:
+        """Coefficients (descending) of a(s) − feedback·K·gain·b(s)."""
+        a = np.poly(self.poles)
+        b = np.poly(self.zeros) if self.zeros else np.array([1.0])
+        out = a.astype(complex).copy()
+        out[-len(b):] += -self.feedback * K * self.gain * b
+        return out.real if np.all(np.abs(out.imag) <= 1e-14 * np.abs(out).max()) else out
+
+    def roots(self, K: float) -> np.ndarray:
+        """Closed-loop roots at gain K (float64, on a frequency-scaled variable)."""
+        scale = _scale(self)
+        ps = np.asarray(self.poles) / scale
+        zs = np.asarray(self.zeros) / scale
+        a = np.poly(ps)
+        b = np.poly(zs) if len(zs) else np.array([1.0])
+        c = a.astype(complex)
+        c[-len(b):] += -self.feedback * K * self.gain * scale ** (len(zs) - len(ps)) * b
+        return np.roots(c) * scale
+
+
+def _scale(loop: "OpenLoop") -> float:
+    """Geometric mean of the non-zero |poles|, |zeros| (a frequency scale for conditioning)."""
+    v = np.abs(np.r_[loop.poles, loop.zeros])
+    v = v[v > 0]
+    return float(np.exp(np.mean(np.log(v)))) if v.size else 1.0
+
+
+def _groups(values: Sequence[complex], tol: float) -> list[tuple[complex, int]]:
+    """Group equal values (|Δ| ≤ tol·(1+|v|)) into (value, multiplicity)."""
+    out: list[list] = []
+    for v in values:
+        for g in out:
+            if abs(g[0] - v) <= tol * (1 + abs(v)):
+                g[1] += 1
+                break
+        else:
+            out.append([v, 1])
+    return [(g[0], g[1]) for g in out]
+
+
+def departure_angles(loop: OpenLoop, tol: float = 1e-9) -> list[dict]:
+    """Departure angle(s) of the branches leaving each distinct open-loop pole.
+
+    For a pole p of multiplicity m, (s − p)^m ≈ −σK g(p) with
+    g = gain·b/Ã (Ã = a/(s − p)^m), so the m branches leave at
+    (arg(−σ g(p)) + 2πl)/m; for m = 1 this is the angle of
+    :func:`derive_departure_angles` (evaluated with the lambdified form).
+
+    Returns
+    -------
+    list of dict
+        ``pole``, ``multiplicity``, ``angles`` (radians, wrapped).
+    """
+    out = []
+    for p, m in _groups(loop.poles, tol):
+        others = [q for q in loop.poles if abs(q - p) > tol * (1 + abs(p))]
+        if m == 1:
+            f = departure_angle_function(len(loop.zeros), len(others) + 1, loop.feedback)
+            phi = float(np.real(f(p, *loop.zeros, *others)))
+            if loop.gain < 0:
+                phi += math.pi
+            angles = [float(_wrap(phi))]
+        else:
+            g = loop.gain * np.prod([p - z for z in loop.zeros]) / np.prod([p - q for q in others])
+            base = np.angle(-(-loop.feedback) * g)
+            angles = [float(_wrap((base + 2 * math.pi * l) / m)) for l in range(m)]
+        out.append({"pole": complex(p), "multiplicity": m, "angles": angles})
+    return out
+
+
+@dataclass(frozen=True)
+class PoleStability:
+    """Definition 3.1 for one open-loop pole.
+
+    ``k_stabilizable`` is True/False, or None when the first-order (or, for a
+    double pole, second-order) term is on the imaginary axis and undecided.
+    ``K0`` is the supremum of the interval (0, K₀) (``math.inf`` if the branch
+    never leaves the open LHP), None when not k-stabilizable.
+    """
+
+    pole: complex
+    multiplicity: int
+    angles: tuple
+    k_stabilizable: bool | None
+    K0: float | None
+    reason: str
+    slope: float | None = None
+
+    def to_dict(self) -> dict:
+        return {"pole": [self.pole.real, self.pole.imag], "multiplicity": self.multiplicity,
+                "departure_angles": list(self.angles), "k_stabilizable": self.k_stabilizable,
+                "K0": (None if self.K0 is None else ("inf" if math.isinf(self.K0) else self.K0)),
+                "reason": self.reason}
+
+
+def crossing_gains(loop: OpenLoop) -> list[tuple[float, float]]:
+    """All (K, ω), K > 0, ω ≥ 0, with a closed-loop root at jω.
+
+    a(jω) − feedback·K·gain·b(jω) = 0 needs K = feedback·a(jω)/(gain·b(jω)) real
+    positive: the real roots ω of Im[a(jω) conj(b(jω))] = 0.
+    """
+    scale = _scale(loop)
+    a = np.poly(np.asarray(loop.poles) / scale)
+    b = np.poly(np.asarray(loop.zeros) / scale) if loop.zeros else np.array([1.0])
+    gs = loop.gain * scale ** (len(loop.zeros) - len(loop.poles))
+
+    def on_jw(c):  # coefficients of c(jw) as a polynomial in w (complex)
+        n = len(c) - 1
+        return np.array([c[k] * (1j) ** (n - k) for k in range(n + 1)])
+
+    aj, bj = on_jw(a), on_jw(b)
+    bconj = np.conj(bj)
+    im = np.polymul(aj, bconj)
+    im = np.imag(im)
+    im = np.trim_zeros(im, "f")
+    out = []
+    if im.size <= 1:
+        return out
+    for w in np.roots(im):
+        if abs(w.imag) > 1e-7 * (1 + abs(w)) or w.real < -1e-12:
+            continue
+        w = abs(w.real)
+        av, bv = np.polyval(a, 1j * w), np.polyval(b, 1j * w)
+        if abs(bv) == 0:
+            continue
+        K = (loop.feedback * av / (gs * bv))
+        if abs(K.imag) > 1e-6 * (abs(K) + 1e-300) or K.real <= 0:
+            continue
+        K = float(K.real)
+        if K > 1e-12 * (1 + abs(av)):
+            out.append((K, w * scale))
+    return sorted(out)
+
+
+def _track(loop: OpenLoop, start: complex, K_start: float, K_end: float, max_steps: int = 20000):
+    """Follow the closed-loop root that is at ``start`` for K = K_start up to K_end."""
+    K = K_start
+    r = start
+    prev = loop.roots(K)
+    r = prev[np.argmin(np.abs(prev - r))]
+    ratio = 1.05
+    steps = 0
+    while K < K_end and steps < max_steps:
+        steps += 1
+        Kn = min(K * ratio, K_end)
+        roots = loop.roots(Kn)
+        d = np.sort(np.abs(roots - r))
+        if len(d) > 1 and d[0] > 0.3 * d[1] and ratio > 1 + 1e-9:
+            ratio = 1 + (ratio - 1) / 4
+            continue
+        r = roots[np.argmin(np.abs(roots - r))]
+        K = Kn
+        ratio = min(1 + (ratio - 1) * 1.5, 1.5)
+    return r, K
+
+
+def rigid_body_slope(loop: OpenLoop, p: complex = 0.0, tol: float = 1e-9) -> tuple[float, float]:
+    """(g₀, g₁) of g(s) = gain·b(s)/Ã(s) at a double pole p, Ã = a/(s − p)².
+
+    The Puiseux expansion of a + σKb = 0 is s − p = ±(−σ g₀ K)^{1/2} − σ g₁K/2 +
+    O(K^{3/2}); for the rigid-body mode with σg₀ > 0 both branches enter the
+    open LHP iff σ Re g₁ > 0.  g₁/g₀ = Σ 1/(p − z_i) − Σ_{others} 1/(p − p_j).
+    """
+    others = [q for q in loop.poles if abs(q - p) > tol * (1 + abs(p))]
+    g0 = loop.gain * np.prod([p - z for z in loop.zeros]) / np.prod([p - q for q in others])
+    dlog = sum(1 / (p - z) for z in loop.zeros) - sum(1 / (p - q) for q in others)
+    return complex(g0), complex(g0 * dlog)
+
+
+def k_stability(loop: OpenLoop, tol: float = 1e-9, angle_tol: float = 1e-9,
+                compute_K0: bool = True) -> list[PoleStability]:
+    """Decide Definition 3.1 of [Thesis]_ for every distinct open-loop pole.
+
+    * Re p < 0: stabilizable (the branch starts in the open LHP).
+    * Re p > 0: not.
+    * Re p = 0 (to ``tol``), simple: by the departure angle φ — cos φ < 0
+      stabilizable, cos φ > 0 not, |cos φ| ≤ ``angle_tol`` undecided (None).
+    * Re p = 0, double: Puiseux (see :func:`rigid_body_slope`): if the
+      leading directions are ±π/2 the sign of the O(K) real part decides.
+    * other multiplicities: by the leading directions only.
+
+    K₀ (when stabilizable) is the first crossing gain (:func:`crossing_gains`)
+    at which the branch, tracked in float64 from a small K, is on the axis;
+    ``math.inf`` when it never reaches a crossing.
+    """
+    res = []
+    crossings = crossing_gains(loop) if compute_K0 else []
+    sigma = -loop.feedback
+    for d in departure_angles(loop, tol):
+        p, m, ang = d["pole"], d["multiplicity"], d["angles"]
+        scale_p = 1 + abs(p)
+        slope = None
+        if p.real < -tol * scale_p:
+            ok, why = True, "pole in the open LHP"
+        elif p.real > tol * scale_p:
+            ok, why = False, "pole in the open RHP"
+        else:
+            c = np.cos(ang)
+            if np.all(c < -angle_tol):
+                ok, why = True, "departs into the open LHP"
+            elif np.any(c > angle_tol):
+                ok, why = False, "a branch departs into the open RHP"
+            elif m == 2:
+                g0, g1 = rigid_body_slope(loop, p, tol)
+                slope = float(sigma * g1.real)
+                if abs(slope) <= angle_tol * (abs(g1) + 1e-300):
+                    ok, why = None, "second-order Puiseux term is zero: undecided"
+                else:
+                    ok = slope > 0
+                    why = ("Puiseux: s ≈ ±j(g0 K)^½ − g1 K/2 with "
+                           f"g1 = {g1.real:.6g}: " + ("enters" if ok else "leaves") + " the LHP")
+            else:
+                ok, why = None, "departure tangent to the imaginary axis: undecided"
+        K0 = None
+        if ok and compute_K0:
+            K0 = _first_crossing(loop, p, m, ang, crossings)
+        res.append(PoleStability(p, m, tuple(ang), ok, K0, why, slope))
+    return res
+
+
+def _first_crossing(loop, p, m, ang, crossings) -> float:
+    if not crossings:
+        return math.inf
+    # start a little along the branch: |δ| ≈ 1e-6 (1 + |p|)
+    others = [q for q in loop.poles if abs(q - p) > 1e-9 * (1 + abs(p))]
+    g = abs(loop.gain * np.prod([p - z for z in loop.zeros]) / np.prod([p - q for q in others]))
+    delta = 1e-6 * (1 + abs(p))
+    K_start = max(delta**m / max(g, 1e-300), 1e-300)
+    if K_start >= crossings[0][0]:
+        K_start = crossings[0][0] * 1e-6
+    # the branch in the upper half plane (or the one with the leftmost direction)
+    a = max(ang, key=lambda t: (np.sin(t) >= -1e-12, -np.cos(t)))
+    r = p + delta * np.exp(1j * a)
+    K = K_start
+    for Kc, w in crossings:
+        r, K = _track(loop, r, K, Kc)
+        if min(abs(r - 1j * w), abs(r + 1j * w)) <= 1e-5 * (1 + w) or abs(r.real) <= 1e-7 * (1 + abs(r)):
+            return float(Kc)
+    return math.inf
+
+
+def numerical_departure_angle(loop: OpenLoop, p: complex, K: float = 1e-30, dps: int = 80,
+                              method: str = "newton") -> float:
+    """arg(s(K) − p) for the closed-loop root s(K) nearest p, in mpmath at ``dps`` digits.
+
+    An independent check of :func:`departure_angles` (simple poles): a + σKb
+    is formed in mpmath and its root near p found by Newton's method started
+    at p (``method="newton"``) or by ``mpmath.polyroots`` (all roots); the
+    first-order error of the angle is O(K·|b/A|·…), negligible at K = 1e-30.
+    """
+    import mpmath
+
+    with mpmath.workdps(dps):
+        a = [mpmath.mpc(1)]
+        for q in loop.poles:
+            a = _mp_mul(a, [mpmath.mpc(1), -mpmath.mpc(q)])
+        b = [mpmath.mpc(1)]
+        for z in loop.zeros:
+            b = _mp_mul(b, [mpmath.mpc(1), -mpmath.mpc(z)])
+        c = list(a)
+        k = -loop.feedback * mpmath.mpf(K) * loop.gain
+        for i, v in enumerate(b):
+            c[len(a) - len(b) + i] += k * v
+        if method == "polyroots":
+            roots = mpmath.polyroots(c, maxsteps=400, extraprec=4 * dps)
+            r = min(roots, key=lambda v: abs(v - mpmath.mpc(p)))
+        else:  # Newton on a + σKb started at the open-loop pole itself
+            dc = [v * (len(c) - 1 - i) for i, v in enumerate(c[:-1])]
+            r = mpmath.mpc(p)
+            for _ in range(60):
+                step = mpmath.polyval(c, r) / mpmath.polyval(dc, r)
+                r -= step
+                if abs(step) <= abs(r - mpmath.mpc(p)) * mpmath.mpf(10) ** (-dps + 5):
+                    break
+        return float(mpmath.arg(r - mpmath.mpc(p)))
+
+
+def _mp_mul(p, q):
+    out = [p[0] * 0] * (len(p) + len(q) - 1)
+    for i, a in enumerate(p):
+        for j, b in enumerate(q):
+            out[i + j] += a * b
+    return out
+
+
+def random_plant(rng: np.random.Generator, sizes: Sequence[int], Kg: float | None = None) -> "PlantClass":
+    """A random member of class (3.38) with sets of the given sizes (n_j − n_{j−1}).
+
+    Frequencies are built left to right with log-uniform gaps so that set j
+    (0-based) has Z_k ∈ (P_{k−1}, P_k) for j even and Z_k ∈ (P_k, P_{k+1}) for
+    j odd.  Used by the property tests of Lemmas 3.3–3.5 and Theorem 3.3.
+    """
+    seq: list[tuple[str, float]] = []
+    w = 0.0
+    for j, m in enumerate(sizes):
+        for _ in range(int(m)):
+            for kind in (("Z", "P") if j % 2 == 0 else ("P", "Z")):
+                w = w + float(np.exp(rng.uniform(-1.0, 1.5))) * (1 + 0.3 * w)
+                seq.append((kind, w))
+    Z = [v for k, v in seq if k == "Z"]
+    P = [v for k, v in seq if k == "P"]
+    pc = classify_plant(Z, P, float(np.exp(rng.uniform(-2, 2))) if Kg is None else Kg)
+    assert pc.in_class and pc.n == tuple(np.cumsum(sizes)), pc
+    return pc
+
+
+# --------------------------------------------------------------------------
+# class (3.38)
+# --------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class PlantClass:
+    """Result of :func:`classify_plant`.
+
+    ``types[k]`` is ``"A"`` when Z_k ∈ (P_{k−1}, P_k) (P_0 = 0; sets j = 0, 2, …)
+    and ``"B"`` when Z_k ∈ (P_k, P_{k+1}) (P_{n+1} = ∞; sets j = 1, 3, …);
+    ``n`` = (n_1, …, n_r); ``in_class`` with a ``reason`` when not.
+    """
+
+    Kg: float
+    Z: tuple
+    P: tuple
+    types: tuple
+    r: int
+    n: tuple
+    in_class: bool
+    reason: str
+
+    def set_of(self, k: int) -> int:
+        """The set index j (0-based) of pole P_k (k = 1 … n_r)."""
+        for j, nj in enumerate(self.n):
+            if k <= nj:
+                return j
+        raise ValueError(f"k = {k} out of range")
+
+    def tf(self):
+        """G(s) of (3.38) as a python-control TransferFunction."""
+        import control
+
+        num = np.array([self.Kg])
+        den = np.array([1.0, 0.0, 0.0])
+        for z in self.Z:
+            num = np.polymul(num, [1.0, 0.0, z * z])
+        for q in self.P:
+            den = np.polymul(den, [1.0, 0.0, q * q])
+        return control.tf(num, den)
+
+    def open_loop(self, H: "GeneralizedLeadLag" | None = None) -> OpenLoop:
+        """G·H/K_h as an :class:`OpenLoop` (K plays the role of K_h)."""
+        z = [s * 1j * Z for Z in self.Z for s in (1, -1)]
+        p = [0.0, 0.0] + [s * 1j * q for q in self.P for s in (1, -1)]
+        gain = self.Kg
+        if H is not None:
+            z += list(H.zeros)
+            p += list(H.poles)
+        return OpenLoop(tuple(z), tuple(p), gain)
+
+    def to_dict(self) -> dict:
+        return {"in_class": self.in_class, "reason": self.reason, "r": self.r, "n": list(self.n),
+                "types": "".join(self.types), "Kg": self.Kg, "Z": list(self.Z), "P": list(self.P)}
+
+
+def classify_plant(Z: Sequence[float], P: Sequence[float], Kg: float = 1.0) -> PlantClass:
+    """Find r and n_1 < … < n_r of class (3.38) of [Thesis]_ for jω-axis zeros ±jZ_k, poles ±jP_k.
+
+    Parameters
+    ----------
+    Z, P : sequences of positive floats
+        Zero and pole frequencies (plus the double pole at the origin implied).
+    Kg : float
+        Leading gain; the class needs K_g > 0.
+    """
+    Z = tuple(sorted(float(z) for z in Z))
+    P = tuple(sorted(float(q) for q in P))
+    bad = None
+    if Kg <= 0:
+        bad = f"K_g = {Kg:g} ≤ 0"
+    elif any(not (v > 0 and np.isfinite(v)) for v in Z + P):
+        bad = "zeros/poles must be on the imaginary axis at positive finite frequencies"
+    elif len(Z) != len(P):
+        bad = f"{len(Z)} zero pairs and {len(P)} pole pairs: (3.38) needs as many of each"
+    elif len(set(Z + P)) != len(Z) + len(P):
+        bad = "coincident poles/zeros"
+    types: list[str] = []
+    if bad is None:
+        Pext = (0.0,) + P + (math.inf,)
+        for k in range(1, len(P) + 1):
+            z = Z[k - 1]
+            if Pext[k - 1] < z < Pext[k]:
+                types.append("A")
+            elif Pext[k] < z < Pext[k + 1]:
+                types.append("B")
+            else:
+                bad = f"Z_{k} = {z:.6g} lies in neither (P_{k-1}, P_{k}) nor (P_{k}, P_{k+1})"
+                break
+    if bad is None and types and types[0] != "A":
+        bad = "the first set must have Z_1 < P_1 (n_1 > 0)"
+    if bad is not None:
+        return PlantClass(float(Kg), Z, P, tuple(types), 0, (), False, bad)
+    n = []
+    for k in range(1, len(types)):
+        if types[k] != types[k - 1]:
+            n.append(k)
+    n.append(len(types))
+    return PlantClass(float(Kg), Z, P, tuple(types), len(n), tuple(n), True,
+                      f"class (3.38) with r = {len(n)}, n = {tuple(n)}")
+
+
+def classify_beam(beam, n: int, x: float) -> PlantClass:
+    """Classify the beam's (3.7) at sensor position x with certified zeros and poles.
+
+    Uses :func:`flexsym.zeros.zeros` and :func:`flexsym.zeros.poles`; the order
+    of the frequencies is decided on the certified enclosures (an overlap
+    raises).  Outside the class when an NMP (real) or complex zero exists, or
+    when Σ K_i ≥ 1 (gain K_g = (1 − ΣK_i)/ρL ≤ 0).
+    """
+    from .zeros import poles as _poles, zeros as _zeros
+
+    zs, ps = _zeros(beam, n, x), _poles(beam, n)
+    kinds = zs.kinds()
+    from .model import BeamModel
+
+    num, den = BeamModel(beam, n).polynomials(x, digits=30)
+    Kg = float(num[0] / den[0])  # (1 − ΣK_i) / (ρL (1 − ΣΦ_i²)): leading gain of (3.38)
+    if kinds["imaginary-axis"] != len(zs.zeros) or len(zs.zeros) != n:
+        pc = PlantClass(Kg, (), (), (), 0, (), False,
+                        f"zeros not all on the imaginary axis: {kinds} (NMP/complex zeros: "
+                        "outside class (3.38))")
+        return pc
+    zb = sorted((-z.lam.real for z in zs.zeros), key=lambda a: float(a.mid()))
+    pb = sorted((-q.lam.real for q in ps.zeros), key=lambda a: float(a.mid()))
+    allb = sorted(zb + pb, key=lambda a: float(a.mid()))
+    for u, v in zip(allb, allb[1:]):
+        if not (u < v):
+            raise ValueError(f"certified enclosures overlap at x = {x}: order undecided")
+    return classify_plant([math.sqrt(float(b.mid())) for b in zb],
+                          [math.sqrt(float(b.mid())) for b in pb], Kg)
+
+
+# --------------------------------------------------------------------------
+# compensator (3.41) and Theorem 3.3
+# --------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class GeneralizedLeadLag:
+    """H(s) = K_h (s + Z_1)(Π (s + Z_i)(s + Z_i*)) / ((s + P_1) Π (s + P_i)(s + P_i*)), (3.41).
+
+    ``lead = (Z_1^c, P_1^c)`` real; ``pairs`` a sequence of (Z_i^c, P_i^c) complex
+    numbers (their conjugates are added).  The zeros of H are at −Z, −Z*.
+    """
+
+    Kh: float
+    lead: tuple
+    pairs: tuple = ()
+
+    def __post_init__(self) -> None:
+        if not np.isfinite(self.Kh) or self.Kh <= 0:
+            raise ValueError("K_h must be positive")
+        z1, p1 = (float(v) for v in self.lead)
+        object.__setattr__(self, "lead", (z1, p1))
+        object.__setattr__(self, "pairs", tuple((complex(a), complex(b)) for a, b in self.pairs))
+
+    @property
+    def zeros(self) -> tuple:
+        out = [-self.lead[0]]
+        for Z, _ in self.pairs:
+            out += [-Z, -np.conj(Z)]
+        return tuple(complex(v) for v in out)
+
+    @property
+    def poles(self) -> tuple:
+        out = [-self.lead[1]]
+        for _, P in self.pairs:
+            out += [-P, -np.conj(P)]
+        return tuple(complex(v) for v in out)
+
+    def with_gain(self, Kh: float) -> "GeneralizedLeadLag":
+        return GeneralizedLeadLag(Kh, self.lead, self.pairs)
+
+    def tf(self):
+        """python-control TransferFunction of H (real coefficients)."""
+        import control
+
+        num = self.Kh * np.real(np.poly(self.zeros))
+        den = np.real(np.poly(self.poles))
+        return control.tf(num, den)
+
+    def phase(self, w: float) -> float:
+        """Σθ − Σα at s = jw: Σ arg(jw − zero) − Σ arg(jw − pole)."""
+        s = 1j * w
+        return float(sum(np.angle(s - z) for z in self.zeros) - sum(np.angle(s - p) for p in self.poles))
+
+    def to_dict(self) -> dict:
+        return {"Kh": self.Kh, "zeros": [[z.real, z.imag] for z in self.zeros],
+                "poles": [[p.real, p.imag] for p in self.poles]}
+
+
+def theorem33_conditions(pc: PlantClass, H: GeneralizedLeadLag) -> dict:
+    """Conditions 1–2 of Theorem 3.3 of [Thesis]_ and the rigid-body condition.
+
+    For each pole P_k: S_k = Σ_i (θ_i^k − α_i^k) = Σ arg(jP_k − zero) −
+    Σ arg(jP_k − pole) of H, wrapped to (−π, π]; condition 1 (sets j even):
+    0 < S_k < π; condition 2 (j odd): −π < S_k < 0.  The departure angle is
+    x^k = ±π/2 + S_k.  The rigid-body double pole needs, besides, g₁ > 0
+    (:func:`rigid_body_slope`), which the theorem's list of conditions omits.
+    """
+    if not pc.in_class:
+        raise ValueError(f"plant outside class (3.38): {pc.reason}")
+    rows = []
+    for k, P in enumerate(pc.P, start=1):
+        j = pc.set_of(k)
+        S = float(_wrap(H.phase(P)))
+        ok = (0 < S < math.pi) if j % 2 == 0 else (-math.pi < S < 0)
+        x = float(_wrap((math.pi / 2 if j % 2 == 0 else -math.pi / 2) + S))
+        rows.append({"k": k, "P": P, "set": j + 1, "S": S, "departure": x, "ok": bool(ok)})
+    g0, g1 = rigid_body_slope(pc.open_loop(H), 0.0)
+    return {"poles": rows, "conditions_hold": all(r["ok"] for r in rows),
+            "rigid_g0": g0.real, "rigid_g1": g1.real, "rigid_ok": bool(g0.real > 0 and g1.real > 0),
+            "compensator_poles_lhp": all(p.real < 0 for p in H.poles)}
+
+
+# --------------------------------------------------------------------------
+# closed loop, gain choice, design procedure §3.3.3
+# --------------------------------------------------------------------------
+
+
+def closed_loop_poles(G, H) -> np.ndarray:
+    """Poles of the unity negative-feedback loop of G and H (python-control systems).
+
+    Computed from a state-space realisation (eigenvalues), sorted by |Im|
+    then Re.
+    """
+    import control
+
+    Hs = H.tf() if isinstance(H, GeneralizedLeadLag) else H
+    cl = control.feedback(control.series(Hs, G), 1)
+    p = np.asarray(control.ss(cl).poles())
+    return p[np.lexsort((p.real, np.abs(p.imag)))]
+
+
+def min_damping(p: np.ndarray) -> float:
+    """min over the poles of ζ = −Re λ/|λ| (a real pole at 0 counts as ζ = 0)."""
+    p = np.asarray(p)
+    mag = np.abs(p)
+    z = np.where(mag > 0, -p.real / np.where(mag > 0, mag, 1), 0.0)
+    return float(z.min())
+
+
+def choose_gain(G, H: GeneralizedLeadLag, K_range: tuple = (1e-2, 1e8), points: int = 121):
+    """K_h maximising the minimum damping ratio of the closed loop (§3.3.3 step 4).
+
+    Log grid over ``K_range`` then golden-section refinement on the best
+    bracket.  Returns ``(Kh, zeta_min)``.
+    """
+    Ks = np.geomspace(*K_range, points)
+    zs = np.array([min_damping(closed_loop_poles(G, H.with_gain(K))) for K in Ks])
+    i = int(np.argmax(zs))
+    lo, hi = math.log(Ks[max(i - 1, 0)]), math.log(Ks[min(i + 1, points - 1)])
+    f = lambda u: -min_damping(closed_loop_poles(G, H.with_gain(math.exp(u))))  # noqa: E731
+    g = (math.sqrt(5) - 1) / 2
+    a, b = lo, hi
+    c, d = b - g * (b - a), a + g * (b - a)
+    fc, fd = f(c), f(d)
+    for _ in range(30):
+        if fc < fd:
+            b, d, fd = d, c, fc
+            c = b - g * (b - a)
+            fc = f(c)
+        else:
+            a, c, fc = c, d, fd
+            d = a + g * (b - a)
+            fd = f(d)
+    u = c if fc < fd else d
+    best = -min(fc, fd)
+    if best < zs[i]:
+        return float(Ks[i]), float(zs[i])
+    return float(math.exp(u)), float(best)
+
+
+@dataclass(frozen=True)
+class DesignResult:
+    """Outcome of :func:`design_leadlag`."""
+
+    plant: PlantClass
+    H: GeneralizedLeadLag
+    conditions: dict
+    k_stable: bool
+    zeta_min: float
+    closed_loop: np.ndarray
+    stable: bool
+    log: tuple = field(default_factory=tuple)
+
+
+def _margins(pc: PlantClass, H: GeneralizedLeadLag) -> float:
+    """Smallest distance of the departure conditions from failing (radians-ish)."""
+    c = theorem33_conditions(pc, H)
+    m = []
+    for r in c["poles"]:
+        S = r["S"]
+        m.append(min(S, math.pi - S) if (r["set"] - 1) % 2 == 0 else min(-S, math.pi + S))
+    g1n = c["rigid_g1"] / max(abs(c["rigid_g0"]), 1e-300)
+    m.append(math.atan(g1n * (pc.Z[0] if pc.Z else 1.0)))
+    return min(m)
+
+
+def design_leadlag(pc: PlantClass, evaluation=None, *, objective: str = "min_damping",
+                   K_range: tuple = (1e-2, 1e8), restarts: int = 6, seed: int = 0) -> DesignResult:
+    """Design procedure of §3.3.3 of [Thesis]_, steps 1–4, automated.
+
+    1. A real lead (Z_1^c, P_1^c), P_1^c > Z_1^c > 0.
+    2./3. For each further set i = 2 … r a conjugate pair with common imaginary
+       part b_i in the gap of the interlacing reversal — (P_{n_{i−1}}, P_{n_{i−1}+1})
+       for a generalized lag (i even: Re Z > Re P > 0), (Z_{n_{i−1}}, Z_{n_{i−1}+1})
+       for a generalized lead (i odd: Re P > Re Z > 0) — minimum-phase.
+       The real parts, in log-uniform boxes (Z_1^c ∈ [10⁻³Z_1, Z_1],
+       P_1^c/Z_1^c ∈ [1.5, 10⁴], Re/b ∈ [10⁻³, 3], ratio of real parts
+       ∈ [1.1, 100]), maximise the smallest margin of the conditions of
+       Theorem 3.3 and of the rigid-body condition (Nelder–Mead, restarts).
+    4. Check k-stability; choose K_h by ``objective`` (``"min_damping"``:
+       maximise the minimum damping ratio of ``evaluation``, a python-control
+       system, default the class plant itself) and check closed-loop stability.
+    """
+    import scipy.optimize
+
+    if objective != "min_damping":
+        raise ValueError(f"unknown objective {objective!r}; only 'min_damping'")
+    if not pc.in_class:
+        raise ValueError(f"plant outside class (3.38): {pc.reason}")
+    G = evaluation if evaluation is not None else pc.tf()
+    Zx = (0.0,) + pc.Z + (math.inf,)
+    Px = (0.0,) + pc.P + (math.inf,)
+    bs = []
+    for i in range(2, pc.r + 1):
+        k = pc.n[i - 2]
+        lo, hi = (Px[k], Px[k + 1]) if i % 2 == 0 else (Zx[k], Zx[k + 1])
+        hi = hi if np.isfinite(hi) else 4 * lo
+        bs.append(math.sqrt(lo * hi))
+    w1 = pc.Z[0]
+
+    def box(u, lo, hi):  # log-uniform box: u ∈ ℝ ↦ [lo, hi]
+        return math.exp(math.log(lo) + (math.log(hi) - math.log(lo)) / (1 + math.exp(-u)))
+
+    def build(u):
+        z1 = box(u[0], 1e-3 * w1, w1)
+        p1 = z1 * box(u[1], 1.5, 1e4)
+        pairs = []
+        for i, b in enumerate(bs, start=2):
+            a1 = b * box(u[2 * i - 2], 1e-3, 3.0)
+            a2 = a1 * box(u[2 * i - 1], 1.1, 100.0)
+            # lag (i even): Re Z > Re P; lead (i odd): Re P > Re Z
+            Zc, Pc = ((a2 + 1j * b), (a1 + 1j * b)) if i % 2 == 0 else ((a1 + 1j * b), (a2 + 1j * b))
+            pairs.append((Zc, Pc))
+        return GeneralizedLeadLag(1.0, (z1, p1), tuple(pairs))
+
+    rng = np.random.default_rng(seed)
+    dim = 2 + 2 * len(bs)
+    best = None
+    log = []
+    for t in range(restarts):
+        u0 = np.zeros(dim) if t == 0 else rng.normal(0.0, 1.5, dim)
+        obj = lambda u: -_margins(pc, build(u))  # noqa: E731
+        r = scipy.optimize.minimize(obj, u0, method="Nelder-Mead",
+                                    options={"maxiter": 400 * dim, "xatol": 1e-6, "fatol": 1e-9})
+        log.append(f"restart {t}: margin {-r.fun:.4g}")
+        if best is None or r.fun < best.fun:
+            best = r
+    H = build(best.x)
+    cond = theorem33_conditions(pc, H)
+    kst = cond["conditions_hold"] and cond["rigid_ok"] and cond["compensator_poles_lhp"]
+    Kh, zeta = choose_gain(G, H, K_range)
+    H = H.with_gain(Kh)
+    cl = closed_loop_poles(G, H)
+    return DesignResult(pc, H, cond, bool(kst), zeta, cl, bool(np.all(cl.real < 0)), tuple(log))
+
+
+def frequency_drop_margin(beam, n: int, x: float, H: GeneralizedLeadLag, *,
+                          lo: float = 0.05, tol: float = 1e-4, scan: int = 96) -> dict:
+    """Largest uniform frequency drop of the evaluation model the loop survives.
+
+    Scans f from 1 down to ``lo`` (``scan`` points) for the first f at which
+    the closed loop of ``BeamModel(beam.frequency_scaled(f), n)`` at x with H
+    is unstable, then bisects between it and the last stable f to ``tol``.
+    Returns ``f_unstable``, ``f_stable`` (bracket), the drop 1 − f, and the
+    closed-loop poles at the first unstable factor.
+    """
+    from .model import BeamModel
+
+    def stable(f):
+        G = BeamModel(beam.frequency_scaled(f), n).transfer_function(x)
+        p = closed_loop_poles(G, H)
+        return bool(np.all(p.real < 0)), p
+
+    if not stable(1.0)[0]:
+        return {"f_stable": None, "f_unstable": 1.0, "drop": 0.0, "reason": "nominal loop unstable"}
+    fs = np.linspace(1.0, lo, scan)
+    prev = 1.0
+    for f in fs[1:]:
+        ok, _ = stable(float(f))
+        if not ok:
+            a, b = float(f), prev
+            while b - a > tol:
+                m = 0.5 * (a + b)
+                if stable(m)[0]:
+                    b = m
+                else:
+                    a = m
+            p = stable(a)[1]
+            return {"f_stable": b, "f_unstable": a, "drop": 1 - b,
+                    "unstable_poles": [complex(v) for v in p[p.real >= 0]],
+                    "reason": f"stable for f in [{b:.4f}, 1] on the scan; unstable at f = {a:.4f}"}
+        prev = float(f)
+    return {"f_stable": lo, "f_unstable": None, "drop": 1 - lo, "reason": f"stable down to f = {lo}"}
+
+
+# --------------------------------------------------------------------------
+# figures
+# --------------------------------------------------------------------------
+
+
+def _plt():
+    from .plots import _plt as p
+
+    return p()
+
+
+def root_locus_plot(loop: OpenLoop, K_max: float | None = None, *, title: str = "",
+                    points: int = 400, arrows: bool = True, xlim=None, ylim=None):
+    """Root locus of ``loop`` with departure-angle arrows at the jω-axis poles.
+
+    Figs. 3.20–3.21 style.  The locus is drawn from the closed-loop roots on a
+    log grid of K up to ``K_max`` (default: 10³ × the largest crossing gain or
+    1e6).
+    """
+    plt = _plt()
+    cg = crossing_gains(loop)
+    if K_max is None:
+        K_max = (cg[-1][0] * 1e3) if cg else 1e6
+    Ks = np.geomspace(K_max * 1e-12, K_max, points)
+    R = np.array([np.sort_complex(loop.roots(K)) for K in Ks])
+    fig, ax = plt.subplots(figsize=(6.0, 6.0))
+    ax.plot(R.real.ravel(), R.imag.ravel(), ".", ms=1.2, color="tab:blue", alpha=0.6)
+    P = np.array(loop.poles)
+    Z = np.array(loop.zeros)
+    ax.plot(P.real, P.imag, "x", color="tab:red", ms=7, mew=1.6, label="open-loop poles")
+    if Z.size:
+        ax.plot(Z.real, Z.imag, "o", mfc="none", color="k", ms=6, label="open-loop zeros")
+    if arrows:
+        span = max(np.abs(P.imag).max(), 1.0)
+        for d in departure_angles(loop):
+            p = d["pole"]
+            if abs(p.real) > 1e-9 * (1 + abs(p)):
+                continue
+            for a in d["angles"]:
+                L = 0.06 * span
+                ax.annotate("", xy=(p.real + L * math.cos(a), p.imag + L * math.sin(a)),
+                            xytext=(p.real, p.imag),
+                            arrowprops=dict(arrowstyle="->", color="tab:green", lw=1.6))
+    ax.axhline(0, color="0.6", lw=0.6)
+    ax.axvline(0, color="0.6", lw=0.6)
+    if xlim:
+        ax.set_xlim(*xlim)
+    if ylim:
+        ax.set_ylim(*ylim)
+    ax.set_xlabel("Re s")
+    ax.set_ylabel("Im s")
+    ax.set_title(title or "root locus (arrows: departure angles)")
+    ax.legend(loc="lower left", fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    return fig
+
+
+def bode_plot(systems: dict, w: np.ndarray | None = None, title: str = ""):
+    """Magnitude (dB) and phase (deg) of python-control systems (Figs. 3.22–3.27 style)."""
+    import control
+
+    plt = _plt()
+    w = np.geomspace(1e-2, 1e4, 2000) if w is None else w
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(6.4, 5.6), sharex=True)
+    for name, sys in systems.items():
+        resp = control.frequency_response(sys, w)
+        H = np.asarray(resp.complex).ravel()
+        a1.semilogx(w, 20 * np.log10(np.abs(H)), label=name)
+        a2.semilogx(w, np.degrees(np.unwrap(np.angle(H))), label=name)
+    a1.set_ylabel("magnitude (dB)")
+    a2.set_ylabel("phase (deg)")
+    a2.set_xlabel("ω (rad/s)")
+    a1.legend(fontsize=8)
+    a1.grid(alpha=0.3, which="both")
+    a2.grid(alpha=0.3, which="both")
+    a1.set_title(title)
+    fig.tight_layout()
+    return fig
+
+
+def step_plot(sys, T: float = 20.0, points: int = 4000, title: str = ""):
+    """Step response of a python-control system (Fig. 3.28 style)."""
+    import control
+
+    plt = _plt()
+    t = np.linspace(0, T, points)
+    resp = control.step_response(sys, t)
+    fig, ax = plt.subplots(figsize=(6.4, 3.6))
+    ax.plot(resp.time, np.asarray(resp.outputs).ravel())
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("y")
+    ax.set_title(title or "step response")
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    return fig
