@@ -15,7 +15,7 @@ from typing import Sequence
 
 __all__ = ["main"]
 
-_PLUGINS = ("leadlag",)
+_PLUGINS = ("leadlag", "placement")
 """Modules ``flexsym.cli_<name>`` whose ``register(subparsers)`` adds a subcommand."""
 
 

@@ -1,0 +1,68 @@
+"""Theorem 4.2: the optimal eigenvectors and the minimum robustness index.
+
+This is section 4.1.2, equations (4.6), (4.8)–(4.11), of [Thesis] (the dissertation
+*Robust Control of Flexible Structures*, ``shared/seeds/000_42def49a44f32580.txt``).
+SymPy (:func:`flexsym.placement.derive_theorem_4_2`) expands the cost (4.9) for one
+eigenvalue, solves the stationarity equations for u_i, substitutes the solution and
+compares u_i* and J* with the printed closed forms (4.10), (4.11) as zero differences;
+the gradient is also obtained by matrix calculus for symbolic dimensions.  Writes
+``build/derivations/ch4_placement.tex`` (compiled when a TeX engine is present).
+Exit status 1 if any check fails.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import sympy as sp
+
+from flexsym.latex import LatexDocument, compile_pdf, tex_engine
+from flexsym.placement import derive_theorem_4_2
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def build() -> LatexDocument:
+    """Assemble the document; each check is recorded with :meth:`LatexDocument.verdict`."""
+    doc = LatexDocument("Robust eigenstructure assignment: Theorem 4.2",
+                        "Section 4.1.2, eqs. (4.6), (4.8)-(4.11) of [Thesis]")
+    d = derive_theorem_4_2(3, 2)
+    doc.section("Cost for one eigenvalue")
+    doc.text("With G = Psi_i C^t (n = 3, m = 2 explicit entries) and f_i = G u_i (4.8), one term "
+             "of J = ||F - Q||_F^2 is ||G u - q||^2; its gradient with respect to u is:")
+    doc.equation(d["gradient"])
+    doc.text("Matrix calculus for symbolic dimensions gives the same gradient:")
+    if d["matrix_gradient"] is not None:
+        doc.equation(d["matrix_gradient"])
+    doc.section("Stationary point and minimum")
+    doc.text("Solving grad = 0 for u (first component shown):")
+    doc.equation(sp.Eq(sp.Symbol("u_0^*"), sp.factor(d["u_solved"][0])))
+    doc.text("Minimum value of the term, printed form (4.11) with q^t q = 1:")
+    doc.equation(sp.Eq(sp.Symbol("J_i^*"), d["J_printed"]))
+    doc.section("Statements proved")
+    for name, ok in d["checks"].items():
+        doc.verdict(name, bool(ok))
+    doc.text("For complex lambda_i the transposes become conjugate transposes (finding).")
+    return doc
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--out", type=Path, default=ROOT / "build" / "derivations")
+    args = p.parse_args(argv)
+    doc = build()
+    tex = doc.write(args.out / "ch4_placement.tex")
+    print(f"wrote {tex}")
+    if tex_engine() is None:
+        print("no TeX engine (latexmk/pdflatex) installed: PDF not compiled")
+    else:
+        print(f"compiled {compile_pdf(tex)}")
+    failed = [name for name, ok in doc.verdicts if not ok]
+    for name in failed:
+        print(f"FAILED: {name}", file=sys.stderr)
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,576 @@
+"""Chapter IV of [Thesis]_: eigenstructure assignment and robust optimal sensor placement.
+
+(4.1)–(4.13), Theorems 4.1–4.2, the procedure of §4.1.3, Example §4.2 and
+Tables 4.1–4.2.  Methods live in :mod:`flexsym.placement` and
+:mod:`flexsym.spillover`; this module holds the dissertation's data.
+
+Reconstruction of Example 4.2 (what is not printed)
+---------------------------------------------------
+* ROM: rigid body + first mode, ``BeamModel(beam, 1)``, modal state (2.26);
+  evaluation model ``BeamModel(beam, 5)`` (12th order), undamped as in §2.1.
+* Sensors: y = [v(x₁), v̇(x₂)], v the absolute displacement (3.5).  The other
+  reading of (2.24)–(2.25) (flexure w only) cannot be what was used: w(0) = 0,
+  so the printed optimum x₂ = 0 would measure nothing, and the rigid-body mode
+  would be unobservable, making pole assignment impossible.
+* Eigenvalues: Table 4.1 lists 16 closed-loop poles; the 8 slowest are the
+  perturbed controller/observer eigenvalues.  Every split of them into a
+  controller set and an observer set (closed under conjugation) was tried; the
+  observer set {4 real poles} with the controller set {2 pairs} is the only
+  one that reproduces Table 4.1 and the stability pattern of Table 4.2.  The
+  assigned values are then *solved for*: 8 real unknowns such that the
+  nominal closed loop's 8 slowest poles equal the printed 8 exactly (Gauss–
+  Newton); the 8 residual-mode poles of Table 4.1 and all of Table 4.2 are
+  then predictions.
+* Step 2's F¹ needs parameters u_i¹ (not printed).  u_i¹ = e₁ (the position
+  sensor only, ``u0="first"``) reproduces Table 4.2's "arbitrary" column to
+  print precision; u_i¹ = (1, 1) does not.
+"""
+from __future__ import annotations
+
+import functools
+import math
+
+import numpy as np
+
+from ..model import Beam, BeamModel
+from ..placement import (
+    assign_observer, beam_placement_problem, derive_theorem_4_2, eigenvalue_condition_numbers,
+    gain_from_eigenstructure, initial_eigenvectors, kappa2, optimal_eigenvectors,
+    optimal_sensor_placement, orthonormal_targets, place_poles_observer, robustness_index,
+    state_feedback_gain,
+)
+from ..spillover import closed_loop_matrix
+from . import Finding, Outcome, Verdict, claim
+
+__all__: list[str] = []
+
+CH = "CH4"
+BEAM = Beam.dissertation_3ft()
+S_ARB = (0.2, 0.4)
+S_OPT_PRINTED = (3.0, 0.0)
+KAPPA1_PRINTED = 2541.4
+KAPPA_OPT_PRINTED = 18.54
+GRID = 61  # points per coordinate of the global search over [0, 3 ft]², h = 0.05 ft
+
+# Table 4.1 (one of each conjugate pair), printed
+TABLE_4_1 = [-1.03, -1.35, -2.36, -3.445, -.976 + 1.02j, -3.07 + 3.186j,
+             -.46 + 23.06j, -.103 + 55.32j, -.029 + 102.8j, -.02 + 169.35j]
+# Table 4.2 columns, printed
+TABLE_4_2 = {
+    "SISO collocated": [-.488, -9.946, -.327 + .539j, .453 + 1.68j, -3.81 + 4.31j, .055 + 14.82j,
+                        .064 + 35.73j, .023 + 66.68j, .014 + 109.9j],
+    "SIMO x=(0.2, 0.4)": [-.49, -9.71, -.328 + .54j, .451 + 1.68j, -3.89 + 4.33j, .045 + 14.81j,
+                          .053 + 35.73j, .016 + 66.68j, .007 + 109.9j],
+    "SIMO optimal x=(3, 0)": [-.802, -3.27, -.812 + .442j, -.0163 + 1.414j, -4.64 + 4.005j,
+                              -.89 + 15.49j, -.237 + 36.3j, -.068 + 67.06j, -.047 + 110.3j],
+}
+
+
+def _full(half):
+    return np.array([p for z in half for p in ((z,) if z.imag == 0 else (z, np.conj(z)))], complex)
+
+
+def _match(a, b):
+    """Optimal matching of two pole sets: (max |Δ|, max relative |Δ|/|b|)."""
+    import scipy.optimize
+
+    a, b = np.asarray(a), np.asarray(b)
+    D = np.abs(a[:, None] - b[None, :])
+    r, c = scipy.optimize.linear_sum_assignment(D)
+    return float(D[r, c].max()), float((D[r, c] / np.maximum(np.abs(b[c]), 1e-12)).max())
+
+
+@functools.lru_cache(maxsize=None)
+def _problem():
+    rom = BeamModel(BEAM, 1)
+    A, B, C_of_S, bounds = beam_placement_problem(rom, ("position", "rate"))
+    return rom, A, B, C_of_S, bounds
+
+
+def _plant(beam, S):
+    G = BeamModel(beam, 5).state_space([S[0]], rates=[S[1]])
+    return np.asarray(G.A), np.asarray(G.B), np.asarray(G.C)
+
+
+def _design(p, u0):
+    """Controller gain K, Q (from F¹ at S_ARB), optimal observer at the printed optimum."""
+    _, A, B, C_of_S, _ = _problem()
+    obs = list(p[:4])
+    ctrl = [p[4] + 1j * p[5], p[4] - 1j * p[5], p[6] + 1j * p[7], p[6] - 1j * p[7]]
+    K = state_feedback_gain(A, B, ctrl)
+    F1, U1 = initial_eigenvectors(A, C_of_S(S_ARB), obs, u0)
+    Q = orthonormal_targets(F1, obs)
+    d = assign_observer(A, C_of_S(S_OPT_PRINTED), obs, Q)
+    return K, obs, ctrl, F1, U1, Q, d
+
+
+def _closed_loop(beam, S, K, L, C):
+    _, A, B, _, _ = _problem()
+    return np.linalg.eigvals(closed_loop_matrix(_plant(beam, S), (A, B, C), K, L))
+
+
+@functools.lru_cache(maxsize=None)
+def inferred_eigenvalues(u0: str = "first"):
+    """Assigned eigenvalues solved from Table 4.1 (8 slowest poles), see module docstring."""
+    import scipy.optimize
+
+    _, _, _, C_of_S, _ = _problem()
+    target = _full(TABLE_4_1[:6])
+
+    def res(p):
+        K, _, _, _, _, _, d = _design(p, u0)
+        ev = _closed_loop(BEAM, S_OPT_PRINTED, K, d.L, C_of_S(S_OPT_PRINTED))
+        ev = ev[np.argsort(np.abs(ev))][:8]
+        D = np.abs(ev[:, None] - target[None, :])
+        r, c = scipy.optimize.linear_sum_assignment(D)
+        dz = ev[r] - target[c]
+        return np.r_[dz.real, dz.imag]
+
+    p0 = np.array([-1.03, -1.35, -2.36, -3.445, -.976, 1.02, -3.07, 3.186])
+    sol = scipy.optimize.least_squares(res, p0, xtol=1e-13, ftol=1e-13)
+    return tuple(sol.x), float(np.abs(sol.fun).max())
+
+
+@functools.lru_cache(maxsize=None)
+def _search(u0: str = "first"):
+    _, A, _, C_of_S, bounds = _problem()
+    p, _ = inferred_eigenvalues(u0)
+    return optimal_sensor_placement(A, C_of_S, list(p[:4]), S_ARB, bounds, grid=GRID, u0=u0)
+
+
+def _decimals(x: float) -> int:
+    t = repr(abs(float(x)))
+    return len(t.split(".")[1]) if "." in t and not t.endswith(".0") else 0
+
+
+def _digit_units(computed, printed_half):
+    """Largest deviation of matched poles in units of the last printed digit (re and im)."""
+    import scipy.optimize
+
+    pr = [z for z in printed_half]
+    comp = [z for z in np.asarray(computed) if z.imag >= 0]
+    D = np.abs(np.array(comp)[:, None] - np.array(pr)[None, :])
+    r, c = scipy.optimize.linear_sum_assignment(D)
+    worst = 0.0
+    for i, j in zip(r, c):
+        z, p = comp[i], complex(pr[j])
+        worst = max(worst, abs(z.real - p.real) / 10.0 ** -_decimals(p.real),
+                    abs(z.imag - p.imag) / 10.0 ** -_decimals(p.imag) if p.imag else 0.0)
+    return worst
+
+
+def _fmt(z):
+    z = complex(z)
+    return f"{z.real:.4g}" if abs(z.imag) < 1e-12 else f"{z.real:.4g}±j{abs(z.imag):.4g}"
+
+
+def _verdict(ok):
+    return Verdict.VERIFIED if ok else Verdict.REFUTED
+
+
+# ------------------------------------------------------------------ (4.1)–(4.2)
+@claim("ch4.eq4.1-4.2", chapter=CH, source="§4.1.1, eqs. (4.1)–(4.2)",
+       statement="Cond_i(λ_i) = ‖f_i‖‖z_i‖/|z_i^t f_i| ≥ 1 and max_i Cond_i ≤ K₂(F) = ‖F‖₂‖F⁻¹‖₂")
+def check_condition_numbers(ctx):
+    rng = np.random.default_rng(4)
+    worst_low, worst_ratio = math.inf, 0.0
+    for _ in range(300):
+        n = int(rng.integers(2, 9))
+        M = rng.standard_normal((n, n)) * 10 ** rng.uniform(-2, 2, (n, n))
+        lam, cond = eigenvalue_condition_numbers(M)
+        _, V = np.linalg.eig(M)
+        # any scaling of the columns of F is an eigenvector matrix too
+        Vs = V * 10 ** rng.uniform(-3, 3, n)
+        k = min(kappa2(V), kappa2(Vs))
+        worst_low = min(worst_low, cond.min())
+        worst_ratio = max(worst_ratio, cond.max() / k)
+    ok = worst_low >= 1 - 1e-12 and worst_ratio <= 1 + 1e-9
+    return Outcome(_verdict(ok), "Cond_i ≥ 1, max Cond_i ≤ K₂(F)",
+                   f"300 random matrices (n = 2…8, entries over 4 decades), F with arbitrary column "
+                   f"scalings: min Cond_i = {worst_low:.6f}, max (max_i Cond_i)/K₂(F) = {worst_ratio:.6f}",
+                   "Cond_i = ‖f_i‖‖z_i‖/|z_i^H f_i| with z_i^H the i-th row of F⁻¹ (up to scale) "
+                   "gives Cond_i = ‖f_i‖‖e_iᵗF⁻¹‖ ≤ ‖F‖‖F⁻¹‖ for every scaling (Wilkinson)",
+                   findings=(Finding("(4.1) for complex λ_i", "|z_i^t f_i|", "|z_i^H f_i|",
+                                     "with complex eigenvectors the plain transpose is not the "
+                                     "inner product; z_i^t f_i can even vanish"),))
+
+
+# ------------------------------------------------------------------ Theorem 4.1
+@claim("ch4.thm4.1", chapter=CH, source="§4.1.2, Theorem 4.1, (4.3)–(4.5)",
+       statement="If ‖F − Q‖₂ < 1, minimising J = ‖F − Q‖_F² over F ∈ 𝓕 reduces K₂(F); an "
+                 "example exists with ‖R‖₂ > 1 where minimising J worsens K₂")
+def check_theorem_4_1(ctx):
+    rng = np.random.default_rng(41)
+    chain_ok = True
+    for _ in range(400):
+        n = int(rng.integers(2, 7))
+        Q, _ = np.linalg.qr(rng.standard_normal((n, n)))
+        R = rng.standard_normal((n, n)) * rng.uniform(0.01, 0.3)
+        F = Q - R
+        r2 = np.linalg.norm(R, 2)
+        c1 = np.linalg.norm(F, 2) <= 1 + r2 + 1e-12
+        c2 = r2 >= 1 or np.linalg.norm(np.linalg.inv(F), 2) <= 1 / (1 - r2) + 1e-9
+        c3 = r2 <= np.linalg.norm(R, "fro") + 1e-12
+        c4 = abs(robustness_index(F, Q) - (np.trace(F.T @ F - 2 * Q.T @ F) + n)) < 1e-9 * (1 + n)
+        chain_ok &= bool(c1 and c2 and c3 and c4)
+    # a counterexample inside 𝓕 from Example 4.2: F* minimises J; rescaling its columns
+    # (still eigenvectors, still in 𝓕) raises J but lowers K₂
+    res = _search("first")
+    _, A, _, C_of_S, _ = _problem()
+    p, _ = inferred_eigenvalues("first")
+    F, U, J = optimal_eigenvectors(A, C_of_S(S_OPT_PRINTED), list(p[:4]), res.Q)
+    # J is stationary at its minimiser F*, K₂ generically is not: rescale the columns of F*
+    # (D diagonal, F*D ∈ 𝓕) a little along −∇ log K₂ — J rises (2nd order), K₂ falls (1st)
+    g = np.zeros(F.shape[1])
+    for i in range(F.shape[1]):
+        d = np.ones(F.shape[1])
+        d[i] = math.exp(1e-6)
+        g[i] = (math.log(kappa2(F * d)) - math.log(kappa2(F / d))) / 2e-6
+    Fn = F * np.exp(-0.05 * g / np.linalg.norm(g))
+    rows = [("F* (J-minimiser)", J, kappa2(F), np.linalg.norm(res.Q - F, 2)),
+            ("F*D (columns rescaled, in 𝓕)", robustness_index(Fn, res.Q), kappa2(Fn),
+             np.linalg.norm(res.Q - Fn, 2))]
+    cex_small_R = rows[0][1] < rows[1][1] and rows[0][2] > rows[1][2] and max(r[3] for r in rows) < 1
+    # promised example, ‖R‖₂ > 1: F¹ and F* at the arbitrary positions, step 2 vs step 5
+    F1 = res.F1
+    Fs, _, Js = optimal_eigenvectors(A, C_of_S(S_ARB), list(p[:4]), res.Q)
+    big = (robustness_index(F1, res.Q), kappa2(F1), np.linalg.norm(res.Q - F1, 2))
+    # search for the promised example on random systems: J decreases, K₂ increases, ‖R‖₂ > 1
+    found = None
+    for _ in range(400):
+        n, m = 4, 2
+        Ar = rng.standard_normal((n, n))
+        Cr = rng.standard_normal((m, n))
+        lam = -rng.uniform(0.5, 4, n)
+        Fa, _ = initial_eigenvectors(Ar, Cr, lam, rng.standard_normal(m))
+        Qr, _ = np.linalg.qr(rng.standard_normal((n, n)))
+        Fb, _, Jb = optimal_eigenvectors(Ar, Cr, lam, Qr)
+        Ja = robustness_index(Fa, Qr)
+        if Jb < Ja and kappa2(Fb) > kappa2(Fa) and np.linalg.norm(Qr - Fa, 2) > 1:
+            found = (Ja, Jb, kappa2(Fa), kappa2(Fb), np.linalg.norm(Qr - Fa, 2),
+                     np.linalg.norm(Qr - Fb, 2))
+            break
+    txt = "; ".join(f"{nm}: J = {j:.4f}, K₂ = {k:.3f}, ‖R‖₂ = {r:.3f}" for nm, j, k, r in rows)
+    promised = ("random 4×4, m = 2 system: J {:.3f} → {:.3f} while K₂ {:.2f} → {:.2f}, ‖R‖₂ "
+                "{:.2f} → {:.2f}".format(*found) if found else "no example in 400 random systems")
+    verdict = Verdict.VERIFIED if (chain_ok and not cex_small_R) else Verdict.REFUTED
+    return Outcome(
+        verdict, "‖R‖₂ < 1 ⇒ minimising J reduces K₂(F)",
+        f"inequality chain ‖F‖₂ ≤ 1 + ‖R‖₂, ‖F⁻¹‖₂ ≤ 1/(1 − ‖R‖₂), ‖R‖₂ ≤ ‖R‖_F, (4.3) = (4.4) "
+        f"{'holds' if chain_ok else 'FAILS'} on 400 random cases; counterexample within 𝓕 "
+        f"(Example 4.2, x = (3, 0)): {txt}; step 2 → 5 at x = (0.2, 0.4): J {big[0]:.3f} → "
+        f"{Js:.3f}, K₂ {big[1]:.1f} → {kappa2(Fs):.2f}, ‖Q − F¹‖₂ = {big[2]:.2f}; promised "
+        f"‖R‖₂ > 1 example: {promised}",
+        "the proof bounds K₂(F) ≤ (1 + ‖R‖₂)/(1 − ‖R‖₂); minimising J lowers this bound, not "
+        "K₂ itself: the J-minimiser can have the larger K₂ even with ‖R‖₂ < 1",
+        findings=(
+            Finding("Theorem 4.1", "minimising J reduces K₂(F) (‖R‖₂ < 1)",
+                    f"J {rows[1][1]:.4f} → {rows[0][1]:.4f} raises K₂ {rows[1][2]:.3f} → "
+                    f"{rows[0][2]:.3f} with ‖R‖₂ ≤ {max(r[3] for r in rows):.3f}",
+                    "only the bound (1+‖R‖₂)/(1−‖R‖₂) on K₂ decreases with ‖R‖₂ ≤ ‖R‖_F = √J"),
+            Finding("proof of Theorem 4.1", "the RHS of (2.3) … the cost (3.2)",
+                    "the RHS of (4.5) … the cost (4.4)", "equation references point to chapter "
+                    "II/III equations; the argument is about (4.5) and (4.4)"),
+        ),
+        details={"promised_example": found})
+
+
+# ------------------------------------------------------------------ Theorem 4.2
+@claim("ch4.thm4.2", chapter=CH, source="§4.1.2, Theorem 4.2, (4.6), (4.8)–(4.11)",
+       statement="f_i* = Ψ_iC^t[CΨ_i^tΨ_iC^t]⁻¹CΨ_i^t q_i, u_i* (4.10) and "
+                 "J* = n − Σ q_i^tΨ_iC^t[CΨ_i^tΨ_iC^t]⁻¹CΨ_i^t q_i minimise J")
+def check_theorem_4_2(ctx):
+    d = derive_theorem_4_2(3, 2)
+    sym_ok = all(d["checks"].values())
+    # numerics: the closed form vs brute-force minimisation over u; printed ^t vs ^H for complex λ
+    _, A, _, C_of_S, _ = _problem()
+    rng = np.random.default_rng(42)
+    worst_gap, worst_formula, complex_err = 0.0, 0.0, 0.0
+    for _ in range(50):
+        S = tuple(rng.uniform(0, 3, 2))
+        lam = np.array([-1 + 2j, -1 - 2j, -rng.uniform(0.5, 3), -rng.uniform(3.5, 6)])
+        Q, _ = np.linalg.qr(rng.standard_normal((4, 4)) + 1j * rng.standard_normal((4, 4)))
+        C = C_of_S(S)
+        F, U, J = optimal_eigenvectors(A, C, lam, Q)
+        Jh, Jt = 4.0, 4.0 + 0j
+        for i in range(4):
+            Psi = np.linalg.inv(lam[i] * np.eye(4) - A.T)
+            G = Psi @ C.T
+            Jh -= float((Q[:, i].conj() @ G @ np.linalg.solve(G.conj().T @ G, G.conj().T @ Q[:, i])).real)
+            Jt -= Q[:, i] @ Psi @ C.T @ np.linalg.solve(C @ Psi.T @ Psi @ C.T, C @ Psi.T @ Q[:, i])
+            # perturbing u_i* never lowers the cost
+            for _ in range(5):
+                du = (rng.standard_normal(2) + 1j * rng.standard_normal(2)) * 1e-3 * np.linalg.norm(U[:, i])
+                worst_gap = min(worst_gap, np.linalg.norm(G @ (U[:, i] + du) - Q[:, i]) ** 2
+                                - np.linalg.norm(F[:, i] - Q[:, i]) ** 2)
+        worst_formula = max(worst_formula, abs(Jh - J))
+        complex_err = max(complex_err, abs(Jt - J))
+    ok = sym_ok and worst_gap > -1e-12 and worst_formula < 1e-8
+    return Outcome(
+        _verdict(ok), "(4.6), (4.10), (4.11)",
+        "SymPy: " + "; ".join(f"{k}: {v}" for k, v in d["checks"].items())
+        + f". Numerics (Example 4.2 ROM, 50 random S, complex pair in Λ, complex unitary Q): "
+          f"|J*(4.6 with ^H) − J*(lstsq)| ≤ {worst_formula:.1e}; perturbing u_i* lowers J by "
+          f"≤ {max(0.0, -worst_gap):.1e}; (4.6) with plain ^t is off by up to {complex_err:.3g}",
+        "stationarity of (4.9) solved symbolically equals (4.10); the Hessian 2G^tG ≻ 0 makes it "
+        "the minimum; substituted, (4.11)",
+        findings=(Finding("(4.6), (4.9)–(4.11) for complex λ_i", "Ψ_i^t, C Ψ_i^t Ψ_i C^t, q_i^t",
+                          "Ψ_i^H, C Ψ̄_i^t Ψ_i C^t, q_i^H",
+                          f"complex eigenvalues (Table 4.1 has pairs) need Hermitian transposes; "
+                          f"the printed transposes give a complex 'J*' off by up to {complex_err:.3g}"),))
+
+
+@claim("ch4.eq4.13", chapter=CH, source="§4.1.3 step 5, eq. (4.13)",
+       statement="L^t = −[u_1* … u_n*] F*⁻¹ assigns the eigenvalues {λ_i} to A − LC")
+def check_gain(ctx):
+    _, A, _, C_of_S, _ = _problem()
+    rng = np.random.default_rng(13)
+    worst = 0.0
+    for _ in range(100):
+        S = tuple(rng.uniform(0, 3, 2))
+        lam = [-rng.uniform(0.3, 2) + 1j * rng.uniform(0.5, 3)]
+        lam = [lam[0], np.conj(lam[0]), -rng.uniform(0.2, 2), -rng.uniform(2.1, 5)]
+        d = assign_observer(A, C_of_S(S), lam)
+        worst = max(worst, d.max_eig_error / max(abs(x) for x in lam))
+    return Outcome(_verdict(worst < 1e-8), "eig(A − LC) = {λ_i}",
+                   f"100 random sensor positions and eigenvalue sets (a conjugate pair + 2 real) "
+                   f"on the Example 4.2 ROM: L real, max relative eigenvalue error {worst:.1e}",
+                   "from (A^t − C^tL^t) f_i = λ_i f_i and (λ_iI − A^t) f_i = C^t u_i (4.8): "
+                   "C^t(u_i + L^t f_i) = 0, so L^t F = −U (C full row rank); conjugate targets "
+                   "make L real")
+
+
+# ------------------------------------------------------------------ Example 4.2
+@claim("ch4.example4.2.kappa", chapter=CH, source="§4.2, text",
+       statement="K₂(F¹) = 2541.4 at x₁ = 0.2 ft, x₂ = 0.4 ft; K₂(F*) = 18.54 at the optimum")
+def check_example_kappa(ctx):
+    out = []
+    for u0 in ("first", "ones"):
+        p, fit = inferred_eigenvalues(u0)
+        K, obs, ctrl, F1, U1, Q, d = _design(p, u0)
+        out.append((u0, kappa2(F1), d.kappa, kappa2(F1 / np.linalg.norm(F1, axis=0)), fit))
+    # the other reading of (2.24)–(2.25): sensors measure the flexure w only (no rigid body)
+    rom, A, _, C_of_S, _ = _problem()
+    _, V = rom.modal_basis()
+    ranks = []
+    for S in (S_ARB, S_OPT_PRINTED):
+        w_rows = rom.output_matrix(list(S)).copy()
+        w_rows[:, 0] = 0.0  # w = Σφ_i q_i: no z component
+        modal = w_rows @ V
+        Cw = np.zeros((2, 4))
+        Cw[0, 0::2], Cw[1, 1::2] = modal[0], modal[1]
+        O = np.vstack([Cw @ np.linalg.matrix_power(A, k) for k in range(4)])
+        ranks.append(int(np.linalg.matrix_rank(O, tol=1e-10 * np.abs(O).max())))
+    txt = "; ".join(f"u_i¹ = {'e₁' if u0 == 'first' else '(1,1)'}: K₂(F¹) = {k1:.1f} "
+                    f"(unit columns {k1n:.1f}), K₂(F*) at (3, 0) = {ks:.2f}"
+                    for u0, k1, ks, k1n, _ in out)
+    # sensitivity to the unprinted u¹ = (cos t, sin t), eigenvalues fixed (u¹ = e₁ fit)
+    p, _ = inferred_eigenvalues("first")
+    obs = list(p[:4])
+    scan = []
+    for t in np.linspace(-1.4, 1.4, 29):
+        F1, _ = initial_eigenvectors(A, C_of_S(S_ARB), obs, np.array([math.cos(t), math.sin(t)]))
+        Fs, _, _ = optimal_eigenvectors(A, C_of_S(S_OPT_PRINTED), obs, orthonormal_targets(F1, obs))
+        scan.append((kappa2(F1), kappa2(Fs)))
+    scan = np.array(scan)
+    txt += (f". Over u¹ = (cos t, sin t), |t| ≤ 1.4: K₂(F¹) ∈ [{scan[:, 0].min():.0f}, "
+            f"{scan[:, 0].max():.0f}], K₂(F*) ∈ [{scan[:, 1].min():.1f}, {scan[:, 1].max():.0f}]")
+    txt += (f". Reading y = [v(x₁), v̇(x₂)] with v = z + w the absolute displacement (3.5); the "
+            f"flexure-only reading (w of (2.24)) gives observability rank {ranks[0]} at (0.2, 0.4) "
+            f"and {ranks[1]} at (3, 0) (of 4): the rigid-body mode is unobservable, no "
+            f"eigenvalue assignment, no K₂")
+    return Outcome(
+        Verdict.DEVIATION, f"K₂(F¹) = {KAPPA1_PRINTED}, K₂(F*) = {KAPPA_OPT_PRINTED}", txt,
+        "same pattern (F¹ ill-conditioned by 2–3 decades, F* well conditioned) and magnitudes; "
+        "the exact values depend on the unprinted u_i¹, the state coordinates and the assigned "
+        "eigenvalues (here solved from Table 4.1)",
+        details={"eigenvalues": {u0: inferred_eigenvalues(u0)[0] for u0 in ("first", "ones")}})
+
+
+@claim("ch4.example4.2.optimum", chapter=CH, source="§4.2 text; §4.1.3 step 4, (4.7)",
+       statement="The optimal sensor locations are x₁ = 3 ft (position) and x₂ = 0 ft (rate)")
+def check_example_optimum(ctx):
+    res = _search("first")
+    _, A, _, C_of_S, _ = _problem()
+    p, _ = inferred_eigenvalues("first")
+    obs = list(p[:4])
+    _, _, J_printed = optimal_eigenvectors(A, C_of_S(S_OPT_PRINTED), obs, res.Q)
+    cmp = {m: place_poles_observer(A, C_of_S(res.S_opt), obs, m) for m in ("YT", "KNV0")}
+    alt = _search("ones")
+    figs = ()
+    if ctx.figure_dir is not None:
+        from ..placement import landscape_plot
+
+        rel = ctx.save_figure(landscape_plot(res, printed=S_OPT_PRINTED), "ch4_J_landscape")
+        figs = (rel,) if rel else ()
+    x1_ok = abs(res.S_opt[0] - 3.0) < 1e-6
+    x2_ok = abs(res.S_opt[1] - 0.0) < 0.05
+    # J* only sees the ROM: evaluate the spillover of both placements on the 12th-order model
+    K = _design(p, "first")[0]
+    ab = {}
+    for S in (res.S_opt, S_OPT_PRINTED):
+        dS = assign_observer(A, C_of_S(S), obs, res.Q)
+        ab[S] = float(_closed_loop(BEAM, S, K, dS.L, C_of_S(S)).real.max())
+    import scipy.optimize
+
+    loc = scipy.optimize.minimize(lambda S: optimal_eigenvectors(A, C_of_S(tuple(S)), obs, res.Q)[2],
+                                  S_ARB, method="L-BFGS-B", bounds=[(0, 3), (0, 3)])
+    return Outcome(
+        Verdict.VERIFIED if (x1_ok and x2_ok) else Verdict.DEVIATION,
+        "x₁* = 3 ft, x₂* = 0 ft",
+        f"grid {GRID}×{GRID} over [0, 3]² ft (h = {res.grid_step:.3f} ft) + L-BFGS-B from the "
+        f"{len(res.refinements)} best cells: S* = ({res.S_opt[0]:.4f}, {res.S_opt[1]:.4f}) ft, "
+        f"J* = {res.J_opt:.5f} (at the printed (3, 0): {J_printed:.5f}); heuristic lower bound "
+        f"min_grid J* − Lip·h·√2/2 = {res.lower_bound_estimate:.4f} (Lip ≈ {res.lipschitz_estimate:.2f}/ft); "
+        f"K₂(F*) = {res.kappa_optimal:.2f} (unit columns {res.design.kappa_closed_loop:.2f}); "
+        f"scipy place_poles on the same (A, C(S*)): YT K₂ = {cmp['YT'].kappa:.2f}, KNV0 K₂ = "
+        f"{cmp['KNV0'].kappa:.2f}; with u_i¹ = (1,1): S* = ({alt.S_opt[0]:.3f}, {alt.S_opt[1]:.3f}); "
+        f"a local search from S⁰ = (0.2, 0.4) ends at ({loc.x[0]:.3f}, {loc.x[1]:.3f}), J* = "
+        f"{loc.fun:.4f}; nominal 12th-order closed loop: max Re = {ab[res.S_opt]:+.3f} at S*, "
+        f"{ab[S_OPT_PRINTED]:+.3f} at the printed (3, 0)",
+        "x₁ = 3 ft (free end) reproduced for both readings of step 2; x₂ = 0 not: J* is lower "
+        "for x₂ ≈ 1 ft, and flat along x₂ (J*(3, 0) is within a few % of the minimum)",
+        findings=(Finding("§4.2 / (4.7): the J*-optimal placement is robust",
+                          "optimum (3, 0): stable nominal and perturbed loops",
+                          f"global J* minimiser ({res.S_opt[0]:.2f}, {res.S_opt[1]:.2f}) gives an "
+                          f"UNSTABLE nominal 12th-order loop (max Re {ab[res.S_opt]:+.3f}); (3, 0) "
+                          f"is stable ({ab[S_OPT_PRINTED]:+.3f})",
+                          "J* measures the ROM's eigenvector conditioning only and ignores the "
+                          "measurement spillover (2.32) of the rate sensor; placement needs a "
+                          "spillover check (Thm 2.3) as well"),),
+        figures=figs,
+        details={"S_opt": res.S_opt, "J_opt": res.J_opt, "kappa_opt": res.kappa_optimal,
+                 "place_poles": {m: v.kappa for m, v in cmp.items()},
+                 "max_real_nominal": {str(k): v for k, v in ab.items()}})
+
+
+@claim("ch4.table4.1", chapter=CH, source="§4.2, Table 4.1",
+       statement="Closed-loop poles of the compensated 12th-order nominal evaluation model")
+def check_table_4_1(ctx):
+    rows = []
+    for u0 in ("first", "ones"):
+        p, fit = inferred_eigenvalues(u0)
+        K, obs, ctrl, F1, U1, Q, d = _design(p, u0)
+        _, _, _, C_of_S, _ = _problem()
+        ev = _closed_loop(BEAM, S_OPT_PRINTED, K, d.L, C_of_S(S_OPT_PRINTED))
+        high = ev[np.argsort(np.abs(ev))][8:]
+        dabs, drel = _match(high, _full(TABLE_4_1[6:]))
+        dre = _match(high.real + 0j, _full(TABLE_4_1[6:]).real + 0j)[0]
+        units = _digit_units(high, TABLE_4_1[6:])
+        rows.append((u0, fit, dabs, drel, dre, p, high, units))
+    best = rows[1] if rows[1][2] < rows[0][2] else rows[0]
+    figs = ()
+    if ctx.figure_dir is not None:
+        from ..placement import pole_map_plot
+
+        K, obs, ctrl, F1, U1, Q, d = _design(rows[0][5], "first")
+        _, _, _, C_of_S, _ = _problem()
+        C = C_of_S(S_OPT_PRINTED)
+        fig = pole_map_plot({"nominal (computed)": _closed_loop(BEAM, S_OPT_PRINTED, K, d.L, C),
+                             "35 % drop (computed)": _closed_loop(BEAM.frequency_scaled(0.65),
+                                                                  S_OPT_PRINTED, K, d.L, C),
+                             "Table 4.1 (printed)": _full(TABLE_4_1),
+                             "Table 4.2 optimal (printed)": _full(TABLE_4_2["SIMO optimal x=(3, 0)"])},
+                            title="Example 4.2, optimal design x = (3, 0)")
+        rel = ctx.save_figure(fig, "ch4_pole_map")
+        figs = (rel,) if rel else ()
+    p = rows[0][5]
+    return Outcome(
+        Verdict.VERIFIED if best[7] <= 1.0 else Verdict.DEVIATION,
+        ", ".join(_fmt(z) for z in TABLE_4_1),
+        "assigned eigenvalues solved from the 8 slowest printed poles (residual "
+        f"{rows[0][1]:.0e}): observer {', '.join(f'{x:.4f}' for x in p[:4])}, controller "
+        f"{p[4]:.4f}±j{p[5]:.4f}, {p[6]:.4f}±j{p[7]:.4f}; predicted residual-mode poles "
+        + "; ".join(f"u¹ = {'e₁' if r[0] == 'first' else '(1,1)'}: "
+                    + ", ".join(_fmt(z) for z in r[6][r[6].imag > 0])
+                    + f" (max |Δ| = {r[2]:.3f}, max rel {r[3]:.1e}, max |ΔRe| = {r[4]:.3f}; "
+                      f"{r[7]:.1f} units of the last printed digit)"
+                    for r in rows),
+        "the 8 residual-mode poles (frequencies and spillover damping) are predicted, not fitted; "
+        "verified only if every predicted part is within one unit of the last printed digit "
+        "(0.5 unit = rounding); frequencies agree to ≤ 0.15 %",
+        figures=figs)
+
+
+@claim("ch4.table4.2", chapter=CH, source="§4.2, Table 4.2 and text",
+       statement="Under a 35 % drop of all frequencies: SISO collocated and SIMO (0.2, 0.4) designs "
+                 "unstable; the optimal SIMO design (3, 0) is the only one that remains stable")
+def check_table_4_2(ctx):
+    import scipy.signal
+
+    rom, A, B, C_of_S, _ = _problem()
+    low = BEAM.frequency_scaled(0.65)
+    report, stab = [], {}
+    for u0 in ("first", "ones"):
+        p, _ = inferred_eigenvalues(u0)
+        K, obs, ctrl, F1, U1, Q, d = _design(p, u0)
+        G0 = rom.state_space([0.0])
+        Ls = scipy.signal.place_poles(np.asarray(G0.A).T, np.asarray(G0.C).T, obs).gain_matrix.T
+        Ge = BeamModel(low, 5).state_space([0.0])
+        siso = np.linalg.eigvals(closed_loop_matrix((Ge.A, Ge.B, Ge.C), (A, B, np.asarray(G0.C)), K, Ls))
+        arb = _closed_loop(low, S_ARB, K, gain_from_eigenstructure(F1, U1), C_of_S(S_ARB))
+        opt = _closed_loop(low, S_OPT_PRINTED, K, d.L, C_of_S(S_OPT_PRINTED))
+        for name, ev in zip(TABLE_4_2, (siso, arb, opt)):
+            dabs, _ = _match(ev, _full(TABLE_4_2[name]))
+            stab[(u0, name)] = float(ev.real.max())
+            report.append(f"u¹ = {'e₁' if u0 == 'first' else '(1,1)'}, {name}: max Re = "
+                          f"{ev.real.max():+.4f}, max |Δ| to printed = {dabs:.3f}")
+    printed_pattern = [max(z.real for z in TABLE_4_2[nm]) > 0 for nm in TABLE_4_2]
+    pattern = {u0: [stab[(u0, nm)] > 0 for nm in TABLE_4_2] for u0 in ("first", "ones")}
+    ok = pattern["first"] == printed_pattern
+    return Outcome(
+        Verdict.VERIFIED if ok and pattern["ones"] == printed_pattern else
+        (Verdict.DEVIATION if ok else Verdict.REFUTED),
+        "unstable, unstable, stable (max Re +.453, +.451, −.0163)",
+        "; ".join(report),
+        "SISO: position sensor at x = 0, unique observer gain; SIMO (0.2, 0.4): the step-2 gain "
+        "from F¹; optimal: step 5 at (3, 0). With u¹ = e₁ the stability pattern is reproduced and the "
+        "SISO and (0.2, 0.4) columns agree to ≤ 0.07 (most poles to the printed digits; the optimal "
+        "column to ≤ 0.3, its slow pair −0.047 vs −0.0163); with u¹ = (1,1) the optimal design "
+        "keeps a pair at Re ≈ +0.014 (printed −0.0163): the margin is small either way",
+        findings=(Finding("§4.2, 'the SIMO design with arbitrary locations'",
+                          "a SIMO (position + rate) design",
+                          "the step-2 gain with u¹ = e₁ ignores the rate sensor (second column of "
+                          "L is 0), hence its poles are nearly the SISO ones",
+                          "Table 4.2's first two columns agree with each other to ~0.25; with "
+                          "u¹ = e₁ both are reproduced to ≤ 0.07"),),
+        details={"max_real": {f"{k[0]}|{k[1]}": v for k, v in stab.items()}})
+
+
+@claim("ch4.figs4.1-4.2", chapter=CH, source="§4.2, Figs. 4.1–4.2",
+       statement="Step responses of y₁ (position) and y₂ (velocity) with the optimal sensor placement")
+def check_step_responses(ctx):
+    import control
+
+    p, _ = inferred_eigenvalues("first")
+    K, obs, ctrl, F1, U1, Q, d = _design(p, "first")
+    _, A, B, C_of_S, _ = _problem()
+    Ae, Be, Ce = _plant(BEAM, S_OPT_PRINTED)
+    M = closed_loop_matrix((Ae, Be, Ce), (A, B, C_of_S(S_OPT_PRINTED)), K, d.L)
+    Bcl = np.vstack([Be, B])  # reference enters both plant and observer input: u = −K x̂ + r
+    Ccl = np.hstack([Ce, np.zeros((2, len(A)))])
+    sys = control.ss(M, Bcl, Ccl, 0)
+    t = np.linspace(0, 15, 1501)
+    r = control.step_response(sys, t)
+    y = np.asarray(r.outputs)[:, 0, :]
+    figs = ()
+    if ctx.figure_dir is not None:
+        from ..spillover import _plt
+
+        plt = _plt()
+        paths = []
+        for k, name in ((0, "position y₁ = v(3 ft)"), (1, "velocity y₂ = v̇(0)")):
+            fig, ax = plt.subplots(figsize=(5.5, 3))
+            ax.plot(t, y[k])
+            ax.set_xlabel("t (s)")
+            ax.set_ylabel(name)
+            ax.set_title(f"Fig. 4.{k + 1} (recomputed): step response, optimal placement")
+            ax.grid(alpha=0.3)
+            fig.tight_layout()
+            paths.append(ctx.save_figure(fig, f"ch4_fig4_{k + 1}_step"))
+        figs = tuple(p for p in paths if p)
+    return Outcome(Verdict.NOT_CHECKABLE, "plots (no numbers printed)",
+                   f"recomputed: y₁(15 s) = {y[0, -1]:.4g}, peak |y₂| = {np.abs(y[1]).max():.4g}; "
+                   + ("closed loop stable" if np.linalg.eigvals(M).real.max() < 0 else "UNSTABLE"),
+                   "the figures carry no numbers and the reference scaling is not stated",
+                   figures=figs)

@@ -1,0 +1,606 @@
+"""Robust eigenstructure assignment and optimal sensor placement, Chapter IV of [Thesis]_.
+
+Eigenvalue condition numbers (4.1), the condition number κ₂(F) (4.2), the
+quadratic robustness index J = ‖F − Q‖_F² (Definition 4.1, (4.3)–(4.4)), the
+closed forms of Theorem 4.2 (4.6), (4.8)–(4.11), the gain (4.13) and the
+five-step sensor-placement procedure of §4.1.3.
+
+Conventions
+-----------
+The observer problem "assign Λ to A − LC" is solved through its dual
+A^t − C^t L^t, whose eigenvectors are f_i = Ψ_i C^t u_i with
+Ψ_i = (λ_i I − A^t)^{-1} (4.8).  For complex λ_i the transposes of (4.6),
+(4.9)–(4.11) must be conjugate transposes (the printed ^t is right only for
+real λ_i): the minimiser of ‖f_i − q_i‖² over f_i ∈ R(Ψ_i C^t) is the
+orthogonal projection of q_i on that range, u_i* = (G_i^H G_i)^{-1} G_i^H q_i
+with G_i = Ψ_i C^t.  To obtain a real gain L, conjugate eigenvalues must
+receive conjugate target vectors q_i; :func:`orthonormal_targets` builds such a
+unitary Q from F¹ by a real QR (Gram–Schmidt) of [Re f, Im f].
+
+References
+----------
+.. [Thesis] ``shared/seeds/000_42def49a44f32580.txt``.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Callable, Sequence
+
+import numpy as np
+
+__all__ = [
+    "eigenvalue_condition_numbers",
+    "kappa2",
+    "robustness_index",
+    "eigenvector_subspaces",
+    "optimal_eigenvectors",
+    "initial_eigenvectors",
+    "orthonormal_targets",
+    "gain_from_eigenstructure",
+    "assign_observer",
+    "place_poles_observer",
+    "state_feedback_gain",
+    "EigenstructureDesign",
+    "PlacementResult",
+    "optimal_sensor_placement",
+    "beam_placement_problem",
+    "derive_theorem_4_2",
+    "landscape_plot",
+    "pole_map_plot",
+]
+
+
+# --------------------------------------------------------------------------
+# (4.1), (4.2)
+# --------------------------------------------------------------------------
+
+
+def eigenvalue_condition_numbers(M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Eigenvalues λ_i and condition numbers Cond_i = ‖f_i‖‖z_i‖/|z_i^H f_i| (4.1).
+
+    Implements eq. (4.1) of [Thesis]_ for a matrix with distinct eigenvalues
+    (right eigenvectors f_i, left eigenvectors z_i).  Returns ``(lam, cond)``.
+    """
+    import scipy.linalg
+
+    M = _square(M, "M")
+    lam, Zl, Fr = scipy.linalg.eig(M, left=True, right=True)
+    num = np.linalg.norm(Fr, axis=0) * np.linalg.norm(Zl, axis=0)
+    den = np.abs(np.einsum("ij,ij->j", Zl.conj(), Fr))
+    return lam, num / den
+
+
+def kappa2(F: np.ndarray) -> float:
+    """κ₂(F) = ‖F‖₂‖F^{-1}‖₂ = σ_max/σ_min (4.2) of [Thesis]_ (inf if singular)."""
+    F = _square(F, "F")
+    s = np.linalg.svd(F, compute_uv=False)
+    return float(s[0] / s[-1]) if s[-1] > 0 else math.inf
+
+
+def robustness_index(F: np.ndarray, Q: np.ndarray) -> float:
+    """J = ‖F − Q‖_F² (Definition 4.1, (4.3) of [Thesis]_)."""
+    F, Q = np.asarray(F), np.asarray(Q)
+    if F.shape != Q.shape:
+        raise ValueError(f"F {F.shape} and Q {Q.shape} differ in shape")
+    return float(np.linalg.norm(F - Q, "fro") ** 2)
+
+
+# --------------------------------------------------------------------------
+# Theorem 4.2
+# --------------------------------------------------------------------------
+
+
+def eigenvector_subspaces(A: np.ndarray, C: np.ndarray, lams: Sequence[complex]) -> list[np.ndarray]:
+    """G_i = Ψ_i C^t = (λ_i I − A^t)^{-1} C^t, whose range holds f_i (4.8) of [Thesis]_."""
+    A = _square(A, "A")
+    C = np.atleast_2d(np.asarray(C, dtype=float))
+    if C.shape[1] != A.shape[0]:
+        raise ValueError(f"C has {C.shape[1]} columns, A is {A.shape[0]}×{A.shape[0]}")
+    lams = _eigs(lams, A.shape[0])
+    n = A.shape[0]
+    out = []
+    for lam in lams:
+        M = lam * np.eye(n) - A.T
+        if np.linalg.cond(M) > 1e14:
+            raise ValueError(f"λ = {lam} is (numerically) an eigenvalue of A; choose another")
+        out.append(np.linalg.solve(M, C.T.astype(complex)))
+    return out
+
+
+def optimal_eigenvectors(A, C, lams, Q) -> tuple[np.ndarray, np.ndarray, float]:
+    """f_i*, u_i* and J* of Theorem 4.2, eqs. (4.6), (4.10), (4.11) of [Thesis]_.
+
+    u_i* = (G_i^H G_i)^{-1} G_i^H q_i, f_i* = G_i u_i*, J* = Σ‖q_i − f_i*‖²
+    (equal to n − Σ q_i^H G_i (G_i^H G_i)^{-1} G_i^H q_i for unit q_i, the
+    printed (4.6) with ^t read as ^H).  Computed by least squares (QR), not by
+    forming the normal equations.
+
+    Returns
+    -------
+    F : (n, n) complex array, U : (m, n) complex array, J : float
+    """
+    G = eigenvector_subspaces(A, C, lams)
+    Q = np.asarray(Q, dtype=complex)
+    n = len(G)
+    if Q.shape != (n, n):
+        raise ValueError(f"Q must be {n}×{n}")
+    m = G[0].shape[1]
+    F = np.zeros((n, n), complex)
+    U = np.zeros((m, n), complex)
+    J = 0.0
+    for i, Gi in enumerate(G):
+        ui, *_ = np.linalg.lstsq(Gi, Q[:, i], rcond=None)
+        F[:, i] = Gi @ ui
+        U[:, i] = ui
+        J += float(np.linalg.norm(Q[:, i] - F[:, i]) ** 2)
+    return F, U, J
+
+
+def initial_eigenvectors(A, C, lams, u0: str | np.ndarray = "ones") -> tuple[np.ndarray, np.ndarray]:
+    """Step 2 of §4.1.3 of [Thesis]_: an eigenvector set F¹ with f_i¹ ∈ R(Ψ_i C^t).
+
+    ``u0`` is the parameter vector used for every λ_i: ``"ones"`` (1, …, 1),
+    ``"first"`` (1, 0, …), or an (m,) / (m, n) array.  [Thesis]_ does not say
+    which it used, so κ₂(F¹) is not determined by the printed data.
+    """
+    G = eigenvector_subspaces(A, C, lams)
+    m, n = G[0].shape[1], len(G)
+    if isinstance(u0, str):
+        if u0 == "ones":
+            Um = np.ones((m, n))
+        elif u0 == "first":
+            Um = np.zeros((m, n))
+            Um[0] = 1.0
+        else:
+            raise ValueError(f"u0 must be 'ones', 'first' or an array, got {u0!r}")
+    else:
+        Um = np.asarray(u0, dtype=complex)
+        Um = np.repeat(Um.reshape(m, 1), n, axis=1) if Um.shape == (m,) else Um
+        if Um.shape != (m, n):
+            raise ValueError(f"u0 must have shape ({m},) or ({m}, {n})")
+    Um = Um.astype(complex)
+    # conjugate eigenvalues get conjugate parameters (real gain)
+    lams = _eigs(lams, n)
+    for i, lam in enumerate(lams):
+        if lam.imag < 0:
+            j = _partner(lams, i)
+            Um[:, i] = Um[:, j].conj()
+    F = np.column_stack([G[i] @ Um[:, i] for i in range(n)])
+    return F, Um
+
+
+def orthonormal_targets(F: np.ndarray, lams: Sequence[complex]) -> np.ndarray:
+    """Step 3 of §4.1.3 of [Thesis]_: a unitary Q built from F by Gram–Schmidt.
+
+    For real λ_i the column f_i enters as is; a conjugate pair (λ, λ̄) enters
+    as (Re f, Im f).  The real QR of these columns gives orthonormal real a, b;
+    the pair receives q = (a ± i b)/√2, so Q is unitary and conjugate
+    eigenvalues have conjugate targets (hence, by (4.13), a real L).
+    """
+    F = np.asarray(F, dtype=complex)
+    n = F.shape[0]
+    lams = _eigs(lams, n)
+    W = np.zeros((n, n))
+    k = 0
+    done = set()
+    slots = []
+    for i, lam in enumerate(lams):
+        if i in done:
+            continue
+        if abs(lam.imag) == 0.0:
+            W[:, k] = F[:, i].real
+            slots.append(("r", i, k))
+            k += 1
+        else:
+            j = _partner(lams, i)
+            W[:, k], W[:, k + 1] = F[:, i].real, F[:, i].imag * np.sign(lam.imag)
+            slots.append(("c", i if lam.imag > 0 else j, k))
+            done.add(j)
+            k += 2
+        done.add(i)
+    Qr, R = np.linalg.qr(W)
+    Qr = Qr * np.sign(np.where(np.diag(R) == 0, 1.0, np.diag(R)))
+    Q = np.zeros((n, n), complex)
+    for kind, i, k in slots:
+        if kind == "r":
+            Q[:, i] = Qr[:, k]
+        else:
+            j = _partner(lams, i)
+            Q[:, i] = (Qr[:, k] + 1j * Qr[:, k + 1]) / math.sqrt(2)
+            Q[:, j] = Q[:, i].conj()
+    return Q
+
+
+def gain_from_eigenstructure(F: np.ndarray, U: np.ndarray, *, tol: float = 1e-8) -> np.ndarray:
+    """Observer gain L from L^t = −[u_1 … u_n] F^{-1} (4.13) of [Thesis]_.
+
+    Returns the real L (n × m); raises if the imaginary part is not negligible
+    (relative ``tol``), i.e. if conjugate eigenvalues did not get conjugate
+    eigenvectors.
+    """
+    F = np.asarray(F, dtype=complex)
+    U = np.asarray(U, dtype=complex)
+    Lt = -np.linalg.solve(F.T, U.T).T  # −U F^{-1}
+    scale = max(np.abs(Lt).max(), 1e-300)
+    if np.abs(Lt.imag).max() > tol * scale:
+        raise ValueError("gain (4.13) is not real: conjugate eigenvalues need conjugate targets")
+    return Lt.real.T.copy()
+
+
+def state_feedback_gain(A, B, poles) -> np.ndarray:
+    """K with eig(A − BK) = ``poles`` (scipy ``place_poles``; unique for one input)."""
+    import scipy.signal
+
+    return scipy.signal.place_poles(np.asarray(A, float), np.asarray(B, float),
+                                    _eigs(poles, len(A))).gain_matrix
+
+
+@dataclass(frozen=True)
+class EigenstructureDesign:
+    """An observer gain with its eigenstructure (result of :func:`assign_observer`)."""
+
+    L: np.ndarray
+    F: np.ndarray
+    U: np.ndarray
+    Q: np.ndarray
+    J: float
+    kappa: float
+    kappa_closed_loop: float
+    max_eig_error: float
+
+
+def assign_observer(A, C, lams, Q=None, *, u0: str | np.ndarray = "ones") -> EigenstructureDesign:
+    """Robust observer gain by Theorem 4.2 and (4.13) of [Thesis]_ for fixed sensors.
+
+    With ``Q`` None, Q is built from F¹ (steps 2–3 of §4.1.3).  Also returns
+    κ₂ of the unit-column eigenvector matrix of A^t − C^t L^t (for comparison
+    with other methods) and the largest |λ_i(A − LC) − λ_i| (assignment check).
+    """
+    A = _square(A, "A")
+    lams = _eigs(lams, A.shape[0])
+    if Q is None:
+        F1, _ = initial_eigenvectors(A, C, lams, u0)
+        Q = orthonormal_targets(F1, lams)
+    F, U, J = optimal_eigenvectors(A, C, lams, Q)
+    L = gain_from_eigenstructure(F, U)
+    return EigenstructureDesign(L=L, F=F, U=U, Q=np.asarray(Q), J=J, kappa=kappa2(F),
+                                kappa_closed_loop=_closed_loop_kappa(A.T - np.atleast_2d(C).T @ L.T),
+                                max_eig_error=_eig_error(A - L @ np.atleast_2d(C), lams))
+
+
+def place_poles_observer(A, C, lams, method: str = "YT") -> EigenstructureDesign:
+    """Observer gain from scipy ``place_poles`` on the dual (A^t, C^t), for comparison.
+
+    ``method`` is ``"YT"`` (Tits–Yang) or ``"KNV0"`` (Kautsky–Nichols–Van Dooren,
+    ref. [34] of [Thesis]_).  ``kappa`` is κ₂ of scipy's (unit-column) eigenvectors.
+    """
+    import scipy.signal
+
+    if method not in ("YT", "KNV0"):
+        raise ValueError(f"method must be 'YT' or 'KNV0', got {method!r}")
+    A = _square(A, "A")
+    C = np.atleast_2d(np.asarray(C, float))
+    lams = _eigs(lams, A.shape[0])
+    res = scipy.signal.place_poles(A.T, C.T, lams, method=method, maxiter=200)
+    L = res.gain_matrix.T
+    X = np.asarray(res.X)
+    return EigenstructureDesign(L=L, F=X, U=np.zeros((C.shape[0], 0)), Q=np.zeros((0, 0)),
+                                J=math.nan, kappa=kappa2(X),
+                                kappa_closed_loop=_closed_loop_kappa(A.T - C.T @ L.T),
+                                max_eig_error=_eig_error(A - L @ C, lams))
+
+
+# --------------------------------------------------------------------------
+# §4.1.3: the five-step procedure
+# --------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class PlacementResult:
+    """Outcome of :func:`optimal_sensor_placement` (the five steps of §4.1.3)."""
+
+    S0: tuple[float, ...]
+    F1: np.ndarray
+    kappa_initial: float
+    J_initial: float
+    Q: np.ndarray
+    S_opt: tuple[float, ...]
+    J_opt: float
+    design: EigenstructureDesign
+    grid_axes: tuple[np.ndarray, ...]
+    grid_J: np.ndarray
+    grid_step: float
+    lipschitz_estimate: float
+    lower_bound_estimate: float
+    refinements: list = field(default_factory=list)
+
+    @property
+    def kappa_optimal(self) -> float:
+        """κ₂(F*) at the optimal sensor positions (step 5)."""
+        return self.design.kappa
+
+
+def optimal_sensor_placement(A: np.ndarray, C_of_S: Callable[[Sequence[float]], np.ndarray],
+                             lams: Sequence[complex], S0: Sequence[float],
+                             bounds: Sequence[tuple[float, float]], *, grid: int = 61,
+                             u0: str | np.ndarray = "ones", refine: int = 5,
+                             progress: Callable[[int, int], None] | None = None) -> PlacementResult:
+    """Steps 1–5 of §4.1.3 of [Thesis]_: minimise J*(S) (4.7) over S ∈ Ω.
+
+    Parameters
+    ----------
+    A : (n, n) array
+        ROM state matrix.
+    C_of_S : callable
+        S ↦ C(S), the (m × n) output matrix for sensor positions S.
+    lams : sequence
+        Distinct observer eigenvalues (closed under conjugation).
+    S0 : sequence of float
+        Arbitrary initial positions (step 1); Q is built from F¹ there (steps 2–3).
+    bounds : sequence of (lo, hi)
+        Ω, a box.
+    grid : int
+        Points per coordinate of the global grid search (spacing h = (hi−lo)/(grid−1)).
+    refine : int
+        Number of best grid points refined by bounded L-BFGS-B.
+    progress : callable, optional
+        ``progress(k, total)`` during the grid search.
+
+    Notes
+    -----
+    J*(S) is non-convex.  Global optimality is *estimated*, not proved: a
+    tensor grid of ``grid``^m points, then local refinement of the ``refine``
+    best distinct cells; ``lipschitz_estimate`` is the largest finite-difference
+    slope of J* on the grid and ``lower_bound_estimate`` = min_grid J* −
+    Lip·h·√m/2, a heuristic lower bound on the global minimum.
+    """
+    import itertools
+
+    import scipy.optimize
+
+    A = _square(A, "A")
+    lams = _eigs(lams, A.shape[0])
+    S0 = tuple(float(s) for s in S0)
+    bounds = [(float(a), float(b)) for a, b in bounds]
+    if len(bounds) != len(S0):
+        raise ValueError("S0 and bounds must have the same length")
+    if grid < 2:
+        raise ValueError("grid must be >= 2")
+    C0 = C_of_S(S0)
+    F1, _ = initial_eigenvectors(A, C0, lams, u0)
+    Q = orthonormal_targets(F1, lams)
+    J1 = robustness_index(F1, Q)
+
+    def J_of(S):
+        try:
+            return optimal_eigenvectors(A, C_of_S(tuple(S)), lams, Q)[2]
+        except (ValueError, np.linalg.LinAlgError):
+            return math.inf
+
+    axes = tuple(np.linspace(a, b, grid) for a, b in bounds)
+    Jg = np.full((grid,) * len(bounds), math.inf)
+    total = Jg.size
+    for k, idx in enumerate(itertools.product(range(grid), repeat=len(bounds))):
+        Jg[idx] = J_of([ax[i] for ax, i in zip(axes, idx)])
+        if progress is not None and (k % max(1, total // 100) == 0 or k == total - 1):
+            progress(k + 1, total)
+    h = max((b - a) / (grid - 1) for a, b in bounds)
+    finite = np.where(np.isfinite(Jg), Jg, np.nan)
+    slopes = [np.nanmax(np.abs(np.diff(finite, axis=d))) / ((bounds[d][1] - bounds[d][0]) / (grid - 1))
+              for d in range(len(bounds))]
+    lip = float(max(slopes))
+    order = np.argsort(Jg, axis=None)
+    starts: list[tuple] = []
+    for flat in order:
+        idx = np.unravel_index(flat, Jg.shape)
+        if all(max(abs(a - b) for a, b in zip(idx, s)) > 2 for s in starts):
+            starts.append(idx)
+        if len(starts) >= refine:
+            break
+    best_S = tuple(float(ax[i]) for ax, i in zip(axes, starts[0]))
+    best_J = float(Jg[starts[0]])
+    refinements = []
+    for idx in starts:
+        x0 = [ax[i] for ax, i in zip(axes, idx)]
+        r = scipy.optimize.minimize(J_of, x0, method="L-BFGS-B", bounds=bounds,
+                                    options={"ftol": 1e-14, "gtol": 1e-10})
+        refinements.append((tuple(float(v) for v in x0), tuple(float(v) for v in r.x), float(r.fun)))
+        if r.fun < best_J:
+            best_J, best_S = float(r.fun), tuple(float(v) for v in r.x)
+    design = assign_observer(A, C_of_S(best_S), lams, Q)
+    return PlacementResult(
+        S0=S0, F1=F1, kappa_initial=kappa2(F1), J_initial=J1, Q=Q, S_opt=best_S, J_opt=best_J,
+        design=design, grid_axes=axes, grid_J=Jg, grid_step=h, lipschitz_estimate=lip,
+        lower_bound_estimate=float(np.nanmin(finite) - lip * h * math.sqrt(len(bounds)) / 2),
+        refinements=refinements)
+
+
+def beam_placement_problem(model, sensors: Sequence[str]):
+    """(A, B, C_of_S, bounds) for a :class:`flexsym.model.BeamModel` ROM.
+
+    ``sensors`` lists ``"position"`` / ``"rate"`` per sensor; sensor i at
+    S[i] measures the absolute displacement v (3.5) or its rate (modal state
+    space (2.26), :meth:`~flexsym.model.BeamModel.state_space`).
+    """
+    sensors = tuple(sensors)
+    if not sensors or any(s not in ("position", "rate") for s in sensors):
+        raise ValueError(f"sensors must be 'position' or 'rate', got {sensors!r}")
+    G = model.state_space([0.0])
+    A, B = np.asarray(G.A), np.asarray(G.B)
+    Lb = model.beam.length
+    _, V = model.modal_basis()  # the same modal coordinates as state_space (2.26)
+    N = 2 * V.shape[1]
+
+    def C_of_S(S):
+        S = tuple(float(s) for s in S)
+        if len(S) != len(sensors):
+            raise ValueError(f"{len(sensors)} sensor positions expected, got {len(S)}")
+        modal = model.output_matrix(list(S)) @ V  # v(x_i) in modal coordinates (3.5)
+        Cm = np.zeros((len(S), N))
+        for i, kind in enumerate(sensors):
+            Cm[i, slice(0, None, 2) if kind == "position" else slice(1, None, 2)] = modal[i]
+        return Cm
+
+    return A, B, C_of_S, [(0.0, Lb)] * len(sensors)
+
+
+# --------------------------------------------------------------------------
+# symbolic derivation of Theorem 4.2
+# --------------------------------------------------------------------------
+
+
+def derive_theorem_4_2(n: int = 3, m: int = 2) -> dict:
+    """Derive u_i*, f_i*, J* (4.10), (4.11) from the cost (4.9) with SymPy.
+
+    Two routes: (i) matrix calculus on MatrixSymbols, ∂J_i/∂u = 0 for
+    J_i = u^t G^t G u − 2 q^t G u + 1 (G = Ψ_i C^t), solved for u; (ii) explicit
+    n × m symbolic entries, gradient of the scalar J_i, linear solve, and the
+    minimum value — each compared with the printed closed forms as a zero
+    difference.  Real λ_i (the printed transposes); the complex case is the
+    same with ^H.
+
+    Returns
+    -------
+    dict with ``gradient`` (sympy expr), ``u_star``, ``J_star`` (printed forms),
+    and ``checks`` (name → bool).
+    """
+    import sympy as sp
+
+    Gs = sp.MatrixSymbol("G", n, m)
+    us = sp.MatrixSymbol("u", m, 1)
+    qs = sp.MatrixSymbol("q", n, 1)
+    Jm = us.T * Gs.T * Gs * us - 2 * qs.T * Gs * us   # (4.9) without the constant, 1×1
+    try:
+        grad = Jm.diff(us)                               # SymPy matrix calculus, symbolic n, m
+    except (TypeError, AttributeError, NotImplementedError):  # older SymPy
+        grad = None
+    checks: dict[str, bool] = {}
+    # explicit entries
+    g = sp.Matrix(n, m, lambda i, j: sp.Symbol(f"g{i}{j}", real=True))
+    u = sp.Matrix(m, 1, lambda i, j: sp.Symbol(f"u{i}", real=True))
+    q = sp.Matrix(n, 1, lambda i, j: sp.Symbol(f"q{i}", real=True))
+    f = g * u
+    J = sp.expand(((f - q).T * (f - q))[0, 0])  # ‖f_i − q_i‖², one column of (4.3)
+    J49 = sp.expand((u.T * g.T * g * u - 2 * q.T * g * u)[0, 0] + (q.T * q)[0, 0])
+    checks["(4.9) is ‖f_i − q_i‖² with f_i = Ψ_i C^t u_i (4.8)"] = sp.simplify(J - J49) == 0
+    gradJ = sp.Matrix([sp.diff(J, ui) for ui in u])
+    sol = sp.solve(list(gradJ), list(u), dict=True)
+    if len(sol) != 1:
+        raise RuntimeError("stationarity equations did not give a unique solution")
+    u_solved = sp.Matrix([sol[0][ui] for ui in u])
+    GtG = g.T * g
+    u_printed = GtG.inv() * g.T * q  # (4.10)
+    checks["∂J/∂u = 0 solves to (4.10)"] = all(sp.simplify(e) == 0 for e in (u_solved - u_printed))
+    Jmin = sp.simplify(J.subs({ui: vi for ui, vi in zip(u, u_solved)}))
+    J_printed = -(q.T * g * GtG.inv() * g.T * q)[0, 0] + (q.T * q)[0, 0]  # (4.11), q^t q = 1
+    checks["minimum value is (4.11) (per eigenvalue, q^t q = 1)"] = sp.simplify(Jmin - J_printed) == 0
+    H = sp.hessian(J, list(u))
+    checks["Hessian 2 G^t G (convex: the stationary point is the minimum)"] = \
+        sp.simplify(H - 2 * GtG) == sp.zeros(m, m)
+    if grad is not None:
+        # matrix calculus: gradient 2 G^t G u − 2 G^t q
+        target = 2 * Gs.T * Gs * us - 2 * Gs.T * qs
+        checks["matrix-calculus gradient = 2G^tGu − 2G^tq"] = \
+            sp.simplify((grad - target).as_explicit()) == sp.zeros(m, 1)
+    return {"gradient": gradJ, "matrix_gradient": grad, "u_solved": u_solved, "u_printed": u_printed,
+            "J_min": Jmin, "J_printed": J_printed, "checks": checks}
+
+
+# --------------------------------------------------------------------------
+# helpers
+# --------------------------------------------------------------------------
+
+
+def _square(M, name):
+    M = np.asarray(M)
+    if M.ndim != 2 or M.shape[0] != M.shape[1]:
+        raise ValueError(f"{name} must be a square matrix, got shape {M.shape}")
+    if not np.isfinite(M).all():
+        raise ValueError(f"{name} has non-finite entries")
+    return M
+
+
+def _eigs(lams, n) -> np.ndarray:
+    lams = np.asarray(lams, dtype=complex).ravel()
+    if lams.size != n:
+        raise ValueError(f"{n} eigenvalues needed, got {lams.size}")
+    if not np.isfinite(lams).all():
+        raise ValueError("eigenvalues must be finite")
+    for i in range(n):
+        if np.sum(np.abs(lams - lams[i]) < 1e-12 * max(1.0, abs(lams[i]))) > 1:
+            raise ValueError(f"eigenvalues must be distinct (λ = {lams[i]} repeated)")
+        if lams[i].imag != 0 and not np.any(np.abs(lams - lams[i].conj()) < 1e-12 * abs(lams[i])):
+            raise ValueError(f"eigenvalues must be closed under conjugation ({lams[i]})")
+    return lams
+
+
+def _partner(lams, i) -> int:
+    d = np.abs(lams - lams[i].conj())
+    d[i] = np.inf
+    return int(np.argmin(d))
+
+
+def _closed_loop_kappa(M) -> float:
+    _, V = np.linalg.eig(M)
+    return kappa2(V / np.linalg.norm(V, axis=0))
+
+
+def _eig_error(M, lams) -> float:
+    """Largest distance between eig(M) and the assigned set (optimal matching)."""
+    import scipy.optimize
+
+    ev = np.linalg.eigvals(M)
+    D = np.abs(ev[:, None] - np.asarray(lams)[None, :])
+    r, c = scipy.optimize.linear_sum_assignment(D)
+    return float(D[r, c].max())
+
+
+# --------------------------------------------------------------------------
+# figures
+# --------------------------------------------------------------------------
+
+
+def landscape_plot(result: PlacementResult, printed: Sequence[float] | None = None):
+    """J*(x₁, x₂) over the search grid (two sensors), with the initial and optimal S."""
+    from .spillover import _plt
+
+    if len(result.grid_axes) != 2:
+        raise ValueError("landscape_plot needs exactly two sensors")
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(5.4, 4.4))
+    X, Y = np.meshgrid(*result.grid_axes, indexing="ij")
+    Z = np.where(np.isfinite(result.grid_J), result.grid_J, np.nan)
+    cs = ax.contourf(X, Y, Z, levels=30, cmap="viridis")
+    fig.colorbar(cs, ax=ax, label="J*(S)  (4.6)")
+    ax.plot(*result.S0, "ws", label=f"start S⁰ = {result.S0}")
+    ax.plot(*result.S_opt, "r*", ms=12, label=f"computed S* = ({result.S_opt[0]:.2f}, {result.S_opt[1]:.2f})")
+    if printed is not None:
+        ax.plot(*printed, "o", mfc="none", mec="orange", ms=12, mew=2, label=f"printed S* = {tuple(printed)}")
+    ax.set_xlabel("x₁ (position sensor)")
+    ax.set_ylabel("x₂ (rate sensor)")
+    ax.legend(fontsize=7, loc="upper left")
+    ax.set_title("J* landscape")
+    fig.tight_layout()
+    return fig
+
+
+def pole_map_plot(sets: dict, title: str = ""):
+    """Closed-loop poles of several designs/models in one s-plane map (symlog imaginary axis)."""
+    from .spillover import _plt
+
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(5.4, 5.0))
+    marks = "xo+^sdv"
+    for k, (name, ev) in enumerate(sets.items()):
+        ev = np.asarray(ev)
+        ax.plot(ev.real, ev.imag, marks[k % len(marks)], mfc="none", ms=7, label=name)
+    ax.axvline(0, color="0.5", lw=0.7)
+    ax.set_yscale("symlog", linthresh=1.0)
+    ax.set_xlabel("Re s")
+    ax.set_ylabel("Im s")
+    ax.set_title(title)
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3, which="both")
+    fig.tight_layout()
+    return fig
