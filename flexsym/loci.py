@@ -403,7 +403,8 @@ def find_events(loci: Loci) -> list[Event]:
 def nmp_onset(beam: Beam, n: int, grid: int = 3001) -> Event | None:
     """First x at which a non-minimum-phase zero appears (None if never on [0, L]).
 
-    The float64 stage is scanned on a grid (resolution L/(grid − 1)); the first
+    The float64 stage is scanned on a grid over [0, x₁] (x₁ the first upward
+    passage of Σ K_i through 1, or L; resolution x₁/(grid − 1)); the first
     transition is bisected with *certified* zero sets to a bracket of relative
     width 1e-12 with no right-half-plane zero at its left end and one at its
     right end.  A zero can enter the right half plane only through ∞
@@ -416,7 +417,11 @@ def nmp_onset(beam: Beam, n: int, grid: int = 3001) -> Event | None:
     from .model import BeamModel
 
     m = BeamModel(beam, n)
-    xs = np.linspace(0, beam.length, grid)
+    # the onset is at or before the first upward passage of Σ K_i through 1, which a cheap
+    # fine scan of Σ K_i finds: only [0, that x] needs the eigenvalue scan
+    ups = [e for e in sum_one_positions(beam, n) if "above" in e.detail]
+    top = min(beam.length, ups[0].xf * (1 + 1e-9)) if ups else beam.length
+    xs = np.linspace(0, top, grid)
     Kmat = np.stack([m.Phi[i - 1] * _mode_vec(i, xs, beam.length) for i in range(1, n + 1)], axis=-1)
     lam = approximate_roots(m.omega**2, Kmat)
     off = ~np.isfinite(lam).all(axis=1) | ((lam.real > 0) | (np.abs(lam.imag) > 1e-9 * np.abs(lam))).any(axis=1)
@@ -426,10 +431,13 @@ def nmp_onset(beam: Beam, n: int, grid: int = 3001) -> Event | None:
     k = int(idx[0])
     a, b = float(xs[k - 1]), float(xs[k])
 
+    decided_by_float = set()
+
     def nmp(x):
         try:
             return zeros(beam, n, x).n_nmp > 0
-        except CertificationError:  # Σ K_i = 1 to rounding: treat as the boundary
+        except CertificationError:  # Σ K_i = 1 to rounding: decided in float64, not certified
+            decided_by_float.add(x)
             return gain_sum(beam, n, x) >= 1.0
 
     if nmp(a) or not nmp(b):
@@ -443,7 +451,7 @@ def nmp_onset(beam: Beam, n: int, grid: int = 3001) -> Event | None:
     x = 0.5 * (a + b)
     s_a, s_b = gain_sum(beam, n, a) - 1, gain_sum(beam, n, b) - 1
     how = "a zero through ∞ (Σ K_i = 1)" if s_a < 0 <= s_b else "a collision of two jω-axis zeros"
-    certified = True  # n_nmp certified 0 at a and > 0 at b (else CertificationError above)
+    certified = a not in decided_by_float and b not in decided_by_float  # n_nmp certified at both ends
     return Event("first NMP", _fmt(x), f"first right-half-plane zero, by {how}; certified bracket "
                  f"[{a:.15g}, {b:.15g}]", certified)
 
