@@ -347,3 +347,95 @@ def check_ex31_0(ctx):
     return Outcome(_verdict(bool(ok)), "interlacing (Fig. 3.1)",
                    "zeros " + ", ".join(f"{v:.4g}" for v in z) + "; poles " +
                    ", ".join(f"{v:.4g}" for v in p) + " (rad/s)", "certified")
+
+
+# ---------------------------------------------------------------------------
+# beyond the dissertation: the exact (PDE) transfer function
+# ---------------------------------------------------------------------------
+
+
+def _nmode_engine(beam, n, x):
+    return list(zeros(beam, n, x).lam)
+
+
+@claim("ch3.exact.poles", chapter=CH, source="§3.1.1, text before Theorem 3.1; PDE (2.13)–(2.14)",
+       statement="The poles of the system remain invariant with respect to x_j (and, for the PDE "
+                 "itself, are those of a sliding-free beam: tan βL + tanh βL = 0)")
+def check_exact_poles(ctx):
+    from ..exact import derive_exact_transfer_function, exact_poles
+
+    d = derive_exact_transfer_function()
+    sym_ok = all(d.checks.values())
+    ex = [float(p) for p in exact_poles(BEAM, 5, 20)]
+    rows, ok = [], sym_ok
+    prev = None
+    for n in (5, 10, 20, 50):
+        pn = np.sort(poles(BEAM, n).lam.real)[::-1][:5]  # least negative first
+        rel = np.abs(pn - ex) / np.abs(ex)
+        ok &= bool((pn <= np.array(ex) * (1 - 1e-15)).all())  # upper bounds in |λ|
+        if prev is not None:
+            ok &= bool((rel <= prev).all())
+        prev = rel
+        rows.append(f"n={n}: max rel. error {rel.max():.2e}")
+    return Outcome(
+        _verdict(bool(ok)), "invariant poles",
+        "PDE: denominator D(βL) = sin βL cosh βL + cos βL sinh βL, independent of x_j (SymPy); "
+        "first five exact poles λ = " + ", ".join(f"{v:.8g}" for v in ex) + "; n-mode poles "
+        "(certified) are upper bounds in |λ| and converge monotonically: " + "; ".join(rows),
+        "the base is fixed in slope but free to translate with no mass: a sliding–free beam "
+        "(not free–free); SymPy also proves cos 2u cosh 2u − 1 = −2 D(u) D̃(u)")
+
+
+@claim("ch3.exact.convergence", chapter=CH, source="extension of §3.1 (Figs. 3.7–3.10)",
+       statement="The n-mode zeros converge to the zeros of the PDE transfer function as n grows")
+def check_exact_convergence(ctx):
+    from ..exact import convergence_plot, convergence_table
+
+    ns = [5, 10, 20, 40]
+    parts, ok, figs = [], True, []
+    for x, count in ((0.3, 5), (0.55, 6), (3.0, 4)):
+        T = convergence_table(BEAM, x, ns, count, nmode_zeros=_nmode_engine)
+        errs = np.array([T.rel_error[n] for n in ns])  # (len(ns), count)
+        ok &= bool((errs[-1] <= errs[0]).all() and errs[-1, 0] < 1e-6)
+        parts.append(f"x = {x} ft: exact λ = " + ", ".join(mpmath.nstr(z, 8) for z in T.exact)
+                     + "; rel. error at n = 5/40: " + ", ".join(
+                         f"{a:.1e}/{b:.1e}" for a, b in zip(errs[0], errs[-1])))
+        if ctx.figure_dir is not None:
+            ctx.figure_dir.mkdir(parents=True, exist_ok=True)
+            path = convergence_plot(T, ctx.figure_dir / f"ch3_exact_convergence_x{x}.png")
+            figs.append(f"{ctx.figure_dir.name}/{path.name}")
+    return Outcome(
+        _verdict(ok), "(not printed: the dissertation studies truncations only)", "; ".join(parts),
+        "the exact zeros are roots of N(β, x_j) = cos a + cosh a + cos u cosh b + cosh u cos b + "
+        "sin u sinh b − sinh u sin b (a = βx_j, b = β(L − x_j), u = βL), found to 15 digits; "
+        "low zeros converge fast, the highest ones of a given n slowly; the n-mode complex zeros at "
+        "the tip have no PDE counterpart (all exact tip zeros are real)", figures=tuple(figs))
+
+
+@claim("ch3.exact.nmp", chapter=CH, source="§3.1.1, text after Theorem 3.1 (what it means for the PDE)",
+       statement="'The larger n, the smaller the x at which NMP zeros appear': for the beam itself "
+                 "(the PDE) NMP zeros exist for every sensor position x_j > 0")
+def check_exact_nmp(ctx):
+    from ..exact import exact_first_nmp_zero
+
+    rows, ok = [], True
+    for x in (0.05, 0.3, 0.55):
+        lam_pde = float(exact_first_nmp_zero(BEAM, x))
+        ok &= lam_pde > 0
+        trail = []
+        for n in (10, 20, 40):
+            zs = zeros(BEAM, n, x)
+            pos = [z.mid.real for z in zs.zeros if z.kind == "real (NMP pair)"]
+            near = min(pos, key=lambda v: abs(v - lam_pde)) if pos else None
+            trail.append(f"n={n}: {near:.6g}" if near else f"n={n}: none")
+        rows.append(f"x = {x} ft: PDE λ⁺ = {lam_pde:.8g} (s = {np.sqrt(lam_pde):.5g}); n-mode " +
+                    ", ".join(trail))
+    onset = {r[0]: r[1] for r in _onsets()}
+    return Outcome(
+        _verdict(ok), "NMP zeros appear at x_NMP(n) ~ 0.85 L/n",
+        "; ".join(rows) + f"; n-mode onset x_NMP(20) = {onset[20]:.6g} ft, x_NMP(50) = "
+        f"{onset[50]:.6g} ft",
+        "the PDE numerator changes sign on the positive λ-axis for every x_j > 0, so the beam is "
+        "non-minimum-phase for any non-collocated sensor; its first NMP zero λ⁺ ≈ 4(EI/ρ)(3π/(4x))⁴ "
+        "lies above the bandwidth of a short model, and x_NMP(n) is where it enters the n-mode model: "
+        "the trend is real (onset → 0⁺), not a truncation artefact, and the NMP zeros converge")
