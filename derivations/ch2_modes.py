@@ -72,9 +72,8 @@ def build() -> LatexDocument:
         if n == 3:
             doc.equation(sp.Eq(sp.Symbol("T"), r["T"]))
             doc.equation(sp.Eq(sp.Symbol("V"), r["V"]))
-            doc.equation(sp.Eq(sp.Symbol("M"), r["M"]))
-            doc.equation(sp.Eq(sp.Symbol("K"), r["K"]))
-            doc.equation(sp.Eq(sp.Symbol("F"), r["F"]))
+            # sp.Eq(Symbol, Matrix) would evaluate to False: show the matrices as aligned rows
+            doc.align([(sp.Symbol(name), r[name]) for name in ("M", "K", "F")])
         doc.verdict(f"M, K, F equal the printed (2.20)-(2.21) for n = {n}", r["matches_printed"])
     return doc
 

@@ -42,6 +42,66 @@ def _onsets():
     return rows
 
 
+_NUM_IDS = {
+    "ch3.eq3.8": ("§3.1.1, eq. (3.8)", "The numerator of (3.7) is ρL b_n = a_n(λ) = Π(λ + ω_i²) − λ Σ "
+                  "Φ_iφ_i(x_j) Π_{j≠i}(λ + ω_j²), λ = s²", ("numerator_3_8", "denominator_lambda_dn")),
+    "ch3.eq3.13": ("§3.1.1, eq. (3.13) (and (3.9), (3.10))", "a_{n+1}(λ) = (λ + ω_{n+1}²) a_n(λ) − "
+                   "K_{n+1} λ Π_{i≤n}(λ + ω_i²)", ("recursion_3_13",)),
+    "ch3.eq3.15": ("§3.1.1, eq. (3.15)", "With α = 1/λ, a_n = α^{-n} Ψ(α), Ψ(α) = Π(1 + αω_i²) − "
+                   "Σ K_i Π_{j≠i}(1 + αω_j²)", ("reversed_3_15",)),
+    "ch3.an_coefficients": ("§3.1.1, proof of Theorem 3.1 part 3", "The leading coefficient of "
+                            "a_n(λ) is 1 − Σ K_i and the constant term is Π ω_i²",
+                            ("leading_coefficient", "constant_term")),
+}
+
+
+def _numerator_claim(cid: str):
+    source, statement, keys = _NUM_IDS[cid]
+
+    @claim(cid, chapter=CH, source=source, statement=statement)
+    def check(ctx):
+        from ..numerator import derive_transfer_function, findings
+
+        results, wrong_ok = _numerator_results()
+        bad = [f"{k} (n={n})" for n, res in results.items() for k in keys if not res[k]]
+        d = derive_transfer_function(3)
+        mine = [f for f in findings() if any(tag in f["claim"] for tag in _FINDING_TAGS[cid])]
+        return Outcome(
+            _verdict(not bad and wrong_ok), statement,
+            f"derived from C(λM + K)⁻¹F by exact Cramer solves for symbolic ω_i, Φ_i, φ_i; zero "
+            f"difference for n = 1…8 ({', '.join(keys)}); e.g. n = 3 numerator has "
+            f"{len(sp_terms(d))} terms" + (f"; FAILED: {bad}" if bad else ""),
+            "SymPy: P·det(λM + K) = C adj(λM + K) F expanded and compared with the printed form; "
+            "wrong variants (1 + ΣK_i, K_n for K_{n+1}, α^{1−n}, …) are rejected",
+            findings=tuple(Finding(claim=str(f["claim"]), printed=str(f["printed"]),
+                                   computed=str(f["computed"]), why=str(f["why"])) for f in mine))
+
+    check.__name__ = check.__qualname__ = "check_" + cid.replace(".", "_")
+    return check
+
+
+@functools.lru_cache(maxsize=None)
+def _numerator_results():
+    """All identities of flexsym.numerator for n = 1…8, and whether every wrong variant fails."""
+    from ..numerator import prove_numerator_identities, prove_wrong_identities
+
+    results = {n: prove_numerator_identities(n) for n in range(1, 9)}
+    wrong_ok = all(not any(prove_wrong_identities(n).values()) for n in range(2, 9))
+    return results, wrong_ok
+
+
+def sp_terms(d) -> list:
+    import sympy as sp
+
+    return list(sp.Add.make_args(sp.expand(d.numerator)))
+
+
+_FINDING_TAGS = {"ch3.eq3.8": ("degree",), "ch3.eq3.13": ("Fig. 3.6",), "ch3.eq3.15": ("infinity",),
+                 "ch3.an_coefficients": ()}
+for _cid in _NUM_IDS:
+    _numerator_claim(_cid)
+
+
 @claim("ch3.lemma3.1", chapter=CH, source="§3.1.1, Lemma 3.1",
        statement="With the sensor collocated (x_j = 0), P = k Π(s²+ω_i²)/(s² Π(s²+p_i²)) with "
                  "0 < ω_i < p_i < ω_{i+1} (interlacing), for all i")
