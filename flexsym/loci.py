@@ -431,27 +431,32 @@ def nmp_onset(beam: Beam, n: int, grid: int = 3001) -> Event | None:
     k = int(idx[0])
     a, b = float(xs[k - 1]), float(xs[k])
 
-    decided_by_float = set()
-
-    def nmp(x):
+    def certified_nmp(x):
         try:
             return zeros(beam, n, x).n_nmp > 0
-        except CertificationError:  # Σ K_i = 1 to rounding: decided in float64, not certified
-            decided_by_float.add(x)
-            return gain_sum(beam, n, x) >= 1.0
+        except CertificationError:  # 1 − Σ K_i = 0 to rounding (a zero at ∞): not decidable
+            return None
 
-    if nmp(a) or not nmp(b):
+    if certified_nmp(a) is not False or certified_nmp(b) is not True:
         raise CertificationError("NMP onset scan and certified zero sets disagree")
     while b - a > _REL * b:
         mid = 0.5 * (a + b)
-        if nmp(mid):
+        verdict = certified_nmp(mid)
+        for k in (1, -1, 2, -2):  # nudge off a point where Σ K_i = 1 to rounding
+            if verdict is not None:
+                break
+            mid = 0.5 * (a + b) + k * 0.1 * (b - a)
+            verdict = certified_nmp(mid)
+        if verdict is None:
+            break
+        if verdict:
             b = mid
         else:
             a = mid
     x = 0.5 * (a + b)
     s_a, s_b = gain_sum(beam, n, a) - 1, gain_sum(beam, n, b) - 1
     how = "a zero through ∞ (Σ K_i = 1)" if s_a < 0 <= s_b else "a collision of two jω-axis zeros"
-    certified = a not in decided_by_float and b not in decided_by_float  # n_nmp certified at both ends
+    certified = b - a <= _REL * b  # n_nmp certified 0 at a and > 0 at b
     return Event("first NMP", _fmt(x), f"first right-half-plane zero, by {how}; certified bracket "
                  f"[{a:.15g}, {b:.15g}]", certified)
 

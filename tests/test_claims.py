@@ -14,11 +14,29 @@ REQUIRED_KEYS = {"id", "chapter", "source", "statement", "printed", "computed", 
 VERDICTS = {v.value for v in reg.Verdict}
 
 
+def _reproduce(out, *extra):
+    rc = main(["reproduce", "--out", str(out), "--quiet", *extra])
+    return rc, out, json.loads((out / "claims.json").read_text(encoding="utf-8"))
+
+
 @pytest.fixture(scope="module")
 def report(tmp_path_factory):
-    out = tmp_path_factory.mktemp("report")
-    rc = main(["reproduce", "--out", str(out), "--quiet"])
-    return rc, out, json.loads((out / "claims.json").read_text(encoding="utf-8"))
+    """Chapter II only in the default run; the whole ledger in the slow test below."""
+    return _reproduce(tmp_path_factory.mktemp("report"), "--only", "CH2")
+
+
+@pytest.mark.slow
+def test_full_reproduce(tmp_path):
+    rc, out, doc = _reproduce(tmp_path)
+    assert rc == 0
+    chapters = {c["chapter"] for c in doc["claims"]}
+    assert chapters >= {"CH2", "CH3", "CH4"}
+    assert not [c["id"] for c in doc["claims"] if c["verdict"] == "error"]
+    assert {c["id"] for c in doc["claims"]} == set(reg.load_all())
+    for c in doc["claims"]:
+        assert set(c) == REQUIRED_KEYS and c["reason"].strip()
+        for fig in c["figures"]:
+            assert (out / fig).is_file()
 
 
 def test_reproduce_writes_chapter_two(report):
