@@ -13,13 +13,12 @@ compiles it when a TeX engine is present.  Exit status 1 if any check fails.
 """
 from __future__ import annotations
 
-import argparse
 import sys
 from pathlib import Path
 
 import sympy as sp
 
-from flexsym.latex import LatexDocument, compile_pdf, tex_engine
+from flexsym.latex import LatexDocument, derivation_main
 from flexsym.model import derive_model_matrices, printed_model_matrices
 from flexsym.modes import (
     derive_kL_asymptotic, derive_modes, printed_Phi, stable_mode_shape_expression,
@@ -79,20 +78,8 @@ def build() -> LatexDocument:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--out", type=Path, default=ROOT / "build" / "derivations")
-    args = p.parse_args(argv)
-    doc = build()
-    tex = doc.write(args.out / "ch2_modes.tex")
-    print(f"wrote {tex}")
-    if tex_engine() is None:
-        print("no TeX engine (latexmk/pdflatex) installed: PDF not compiled")
-    else:
-        print(f"compiled {compile_pdf(tex)}")
-    failed = [name for name, ok in doc.verdicts if not ok]
-    for name in failed:
-        print(f"FAILED: {name}", file=sys.stderr)
-    return 1 if failed else 0
+    return derivation_main(argv, name="ch2_modes", doc=__doc__, build=lambda out: build(),
+                           default_out=ROOT / "build" / "derivations")
 
 
 if __name__ == "__main__":

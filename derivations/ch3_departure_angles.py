@@ -15,13 +15,12 @@ is present.  Exit status 1 if a derivation step fails (not if a printed form dif
 """
 from __future__ import annotations
 
-import argparse
 import sys
 from pathlib import Path
 
 import sympy as sp
 
-from flexsym.latex import LatexDocument, compile_pdf, tex_engine
+from flexsym.latex import LatexDocument, derivation_main
 from flexsym.leadlag import derive_departure_angles
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -56,20 +55,8 @@ def build() -> LatexDocument:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--out", type=Path, default=ROOT / "build" / "derivations")
-    args = p.parse_args(argv)
-    doc = build()
-    tex = doc.write(args.out / "ch3_departure_angles.tex")
-    print(f"wrote {tex}")
-    if tex_engine() is None:
-        print("no TeX engine (latexmk/pdflatex) installed: PDF not compiled")
-    else:
-        print(f"compiled {compile_pdf(tex)}")
-    failed = [name for name, ok in doc.verdicts if not ok]
-    for name in failed:
-        print(f"FAILED: {name}", file=sys.stderr)
-    return 1 if failed else 0
+    return derivation_main(argv, name="ch3_departure_angles", doc=__doc__, build=lambda out: build(),
+                           default_out=ROOT / "build" / "derivations")
 
 
 if __name__ == "__main__":

@@ -15,7 +15,6 @@ compiles it when a TeX engine is present.  Exit status 1 if any check fails.
 """
 from __future__ import annotations
 
-import argparse
 import sys
 from pathlib import Path
 
@@ -27,7 +26,7 @@ from flexsym.exact import (
     exact_poles, exact_transfer_function, exact_zero_report, nmode_zeros, nmp_onset_nmode,
     nmp_zero_asymptotic,
 )
-from flexsym.latex import LatexDocument, compile_pdf, tex_engine
+from flexsym.latex import LatexDocument, derivation_main
 from flexsym.model import Beam, BeamModel
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -243,21 +242,8 @@ def build(out: Path) -> LatexDocument:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--out", type=Path, default=ROOT / "build" / "derivations")
-    args = p.parse_args(argv)
-    args.out.mkdir(parents=True, exist_ok=True)
-    doc = build(args.out)
-    tex = doc.write(args.out / "ch3_exact_pde.tex")
-    print(f"wrote {tex}")
-    if tex_engine() is None:
-        print("no TeX engine (latexmk/pdflatex) installed: PDF not compiled")
-    else:
-        print(f"compiled {compile_pdf(tex)}")
-    failed = [name for name, ok in doc.verdicts if not ok]
-    for name in failed:
-        print(f"FAILED: {name}", file=sys.stderr)
-    return 1 if failed else 0
+    return derivation_main(argv, name="ch3_exact_pde", doc=__doc__, build=lambda out: build(out),
+                           default_out=ROOT / "build" / "derivations")
 
 
 if __name__ == "__main__":

@@ -10,12 +10,12 @@ import shutil
 import subprocess
 import unicodedata
 from pathlib import Path
-from typing import Iterable, Sequence
+from typing import Callable, Iterable, Sequence
 
 import sympy as sp
 from sympy.printing.latex import LatexPrinter
 
-__all__ = ["LatexDocument", "to_latex", "escape_text", "tex_engine", "compile_pdf"]
+__all__ = ["LatexDocument", "to_latex", "escape_text", "tex_engine", "compile_pdf", "derivation_main"]
 
 _TEXT_ESCAPES = {
     "\\": r"\textbackslash{}", "&": r"\&", "%": r"\%", "$": r"\$", "#": r"\#",
@@ -293,3 +293,35 @@ def compile_pdf(tex_path: str | Path, timeout: float = 300.0) -> Path | None:
     if not pdf.exists():
         raise RuntimeError(f"{engine} reported success but {pdf} is missing")
     return pdf
+
+
+def derivation_main(argv: Sequence[str] | None, *, name: str, doc: str,
+                    build: Callable[[Path], "LatexDocument"], default_out: Path) -> int:
+    """The shared command line of the ``derivations/`` scripts.
+
+    Parses ``--out DIR`` and ``--no-pdf``, builds the document with
+    ``build(out_dir)``, writes ``out_dir/<name>.tex``, compiles it when a TeX
+    engine is present (saying so when none is), and returns 1 if any recorded
+    :meth:`LatexDocument.verdict` failed, else 0.
+    """
+    import argparse
+    import sys
+
+    p = argparse.ArgumentParser(description=doc.strip().splitlines()[0])
+    p.add_argument("--out", type=Path, default=default_out, help="output directory")
+    p.add_argument("--no-pdf", action="store_true", help="write the .tex only")
+    args = p.parse_args(argv)
+    args.out.mkdir(parents=True, exist_ok=True)
+    document = build(args.out)
+    tex = document.write(args.out / f"{name}.tex")
+    print(f"wrote {tex}")
+    if args.no_pdf:
+        pass
+    elif tex_engine() is None:
+        print("no TeX engine (latexmk/pdflatex) installed: PDF not compiled")
+    else:
+        print(f"compiled {compile_pdf(tex)}")
+    failed = [label for label, ok in document.verdicts if not ok]
+    for label in failed:
+        print(f"FAILED: {label}", file=sys.stderr)
+    return 1 if failed else 0

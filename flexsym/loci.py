@@ -181,7 +181,6 @@ def track_loci(beam: Beam, n: int, points: int = 121, tol: float = 0.05, max_dep
             progress(k + 1, points, float(x))
     # adaptive refinement
     out_x = [samples[0][0]]
-    out_z = [samples[0][1]]
     order = np.argsort(np.abs(1.0 / samples[0][1].lam))[::-1]
     cur = samples[0][1].lam[order]
     cur_k = np.array([samples[0][1].zeros[i].kind for i in order])

@@ -458,7 +458,6 @@ def _accept(disks, rel_radius):
     """
     import flint
 
-    n = len(disks)
     cm = np.array([complex(c.mid()) for c, _ in disks])
     slack = np.array([float(r) for _, r in disks]) + np.array(
         [float(max(c.real.rad(), c.imag.rad())) * 1.5 for c, _ in disks])

@@ -5,8 +5,6 @@ registry.  The §2.3–2.4 spillover theorems are registered by their own module
 """
 from __future__ import annotations
 
-import math
-
 import mpmath
 import numpy as np
 
@@ -117,21 +115,9 @@ def check_mode_shape(ctx):
 
 
 def _with_mode_figure(ctx, out: Outcome) -> Outcome:
-    import matplotlib
+    from ..plots import mode_shapes_plot
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(6, 3.2))
-    x = np.linspace(0, 1, 801)
-    for i in range(1, 6):
-        ax.plot(x, mode_shape(i, x), label=f"φ_{i}")
-    ax.set_xlabel("x / L")
-    ax.set_ylabel("φ_i(x)")
-    ax.set_title("Clamped-free mode shapes (2.17), float64 stable form")
-    ax.legend(ncol=5, fontsize=8)
-    ax.grid(alpha=0.3)
-    rel = ctx.save_figure(fig, "ch2_mode_shapes")
+    rel = ctx.save_figure(mode_shapes_plot(5), "ch2_mode_shapes")
     return Outcome(out.verdict, out.printed, out.computed, out.reason, out.findings,
                    out.figures + ((rel,) if rel else ()))
 
