@@ -10,7 +10,7 @@ import numpy as np
 
 from ..model import Beam, BeamModel, derive_model_matrices
 from ..modes import (
-    Phi, derive_kL_asymptotic, derive_modes, kL, kL_arb, kL_asymptotic, kL_offset, mode_shape,
+    Phi, derive_kL_asymptotic, derive_modes, kL, kL_arb, kL_asymptotic, kL_offset,
     mode_shape_mp,
 )
 from . import Finding, Outcome, Verdict, claim
