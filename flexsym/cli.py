@@ -84,25 +84,6 @@ def _beam_from_args(args: argparse.Namespace):
     return Beam.dissertation_3ft()
 
 
-def _position(beam, x: float, unit: str) -> float:
-    """Sensor position in the beam's own length unit."""
-    from .model import FT
-
-    if unit == "L":
-        v = x * beam.length
-    elif unit == beam.unit:
-        v = x
-    elif unit == "m" and beam.unit == "ft":
-        v = x / FT
-    elif unit == "ft" and beam.unit == "m":
-        v = x * FT
-    else:
-        raise _CliError(f"cannot convert --unit {unit} to the beam's unit {beam.unit}")
-    if not (0.0 <= v <= beam.length):
-        raise _CliError(f"--x {x} {unit} lies outside the beam [0, {beam.length} {beam.unit}]")
-    return v
-
-
 def _ball_json(box, digits: int) -> dict:
     return {"re": box.real.mid().str(digits, radius=False),
             "im": box.imag.mid().str(digits, radius=False) if not box.imag.is_zero() else "0"}
@@ -122,7 +103,7 @@ def _cmd_zeros(args: argparse.Namespace) -> int:
     n = _check_mode_number(args.modes, "--modes")
     digits = _check_digits(args.digits, "--digits")
     beam = _beam_from_args(args)
-    x = _position(beam, args.x, args.unit)
+    x = beam.position(args.x, args.unit)
     rel = min(1e-12, 10.0 ** (-digits))
     zs = zeros(beam, n, x, rel_radius=rel, prec=max(128, int(3.4 * digits) + 32))
     ps = poles(beam, n, rel_radius=rel, prec=max(128, int(3.4 * digits) + 32))

@@ -32,26 +32,6 @@ def register(subparsers) -> None:
     p.set_defaults(func=_cmd_leadlag)
 
 
-def _position(beam, x: float, unit: str) -> float:
-    from .model import FT
-
-    if not math.isfinite(x):
-        raise ValueError(f"--x must be finite, got {x}")
-    if unit == "L":
-        v = x * beam.length
-    elif unit == beam.unit:
-        v = x
-    elif unit == "m" and beam.unit == "ft":
-        v = x / FT
-    elif unit == "ft" and beam.unit == "m":
-        v = x * FT
-    else:
-        raise ValueError(f"cannot convert --unit {unit} to the beam's unit {beam.unit}")
-    if not 0.0 <= v <= beam.length:
-        raise ValueError(f"--x {x} {unit} lies outside the beam [0, {beam.length} {beam.unit}]")
-    return v
-
-
 def _cx(z: complex) -> list[float]:
     return [float(z.real), float(z.imag)]
 
@@ -70,7 +50,7 @@ def _cmd_leadlag(args: argparse.Namespace) -> int:
     if args.Kh is not None and not (args.Kh > 0 and math.isfinite(args.Kh)):
         raise ValueError(f"--Kh must be positive, got {args.Kh}")
     beam = Beam.dissertation_3ft()
-    x = _position(beam, args.x, args.unit)
+    x = beam.position(args.x, args.unit)
     pc = classify_beam(beam, args.modes, x)
     G = BeamModel(beam if args.scale == 1 else beam.frequency_scaled(args.scale),
                   args.modes).transfer_function(x)

@@ -103,6 +103,26 @@ class Beam:
             return u**2 / mpmath.mpf(self.length) ** 2 * mpmath.sqrt(
                 mpmath.mpf(self.EI) / mpmath.mpf(self.rho))
 
+    def position(self, x: float, unit: str | None = None) -> float:
+        """A sensor position given in ``unit`` ("ft", "m", "L" = fraction of the length, or
+        None = the beam's own unit), converted to the beam's unit and checked to lie on it."""
+        if isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x):
+            raise ValueError(f"x must be a finite number, got {x!r}")
+        unit = self.unit if unit is None else unit
+        if unit == "L":
+            v = x * self.length
+        elif unit == self.unit:
+            v = float(x)
+        elif (unit, self.unit) == ("m", "ft"):
+            v = x / FT
+        elif (unit, self.unit) == ("ft", "m"):
+            v = x * FT
+        else:
+            raise ValueError(f"cannot convert unit {unit!r} to the beam's unit {self.unit!r}")
+        if not 0.0 <= v <= self.length:
+            raise ValueError(f"x = {x} {unit} lies outside the beam [0, {self.length} {self.unit}]")
+        return v
+
     def frequency_scaled(self, factor: float) -> "Beam":
         """The same beam with every ω_i multiplied by ``factor``.
 
