@@ -15,7 +15,7 @@ from typing import Sequence
 
 __all__ = ["main"]
 
-_PLUGINS = ("leadlag", "placement")
+_PLUGINS = ("leadlag", "minimax", "placement")
 """Modules ``flexsym.cli_<name>`` whose ``register(subparsers)`` adds a subcommand."""
 
 

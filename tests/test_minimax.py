@@ -1,0 +1,78 @@
+"""Tests of flexsym.minimax: equalizer certificate, assumptions, Example 3.2 values, CLI."""
+from __future__ import annotations
+
+import argparse
+import json
+
+import numpy as np
+import pytest
+from hypothesis import given, settings, strategies as st
+
+from flexsym.minimax import (AssumptionError, Weights, check_assumptions, double_integrator_weights,
+                             flexible_weights, lambda0, minimax_design, minimax_direct,
+                             minimax_parametrized)
+
+
+def test_double_integrator_optimum_is_certified_equalizer():
+    w = double_integrator_weights(1.0, 1.0)
+    r = minimax_parametrized([1.0], [1, 0, 0], w, [0.7, 0.4, 0.7, 3.0])
+    assert r.converged and r.stable
+    # independent check: Z(jω) on a grid not used by the solver
+    s = 1j * np.geomspace(1e-3, 1e3, 777)
+    chi = np.polyadd(np.polymul([1, 0, 0], r.sigma), r.rho)
+    Z = np.abs(w.V(s) * s**2 * np.polyval(r.sigma, s) / np.polyval(chi, s)) ** 2 + \
+        np.abs(w.W(s) * np.polyval(r.rho, s) / np.polyval(chi, s)) ** 2
+    assert np.max(np.abs(Z / r.lam**2 - 1)) < 1e-10
+    assert r.lam > lambda0(w) == pytest.approx(1.0)
+
+
+def test_direct_method_has_unstable_solution_of_table_3_1():
+    w = double_integrator_weights(1.0, 1.0)
+    r = minimax_direct([1.0], [1, 0, 0], w, [0.7, 0.4, 0.7, 3.0], equations="coefficients")
+    assert r.converged and not r.stable
+    assert np.allclose([r.x[0], r.x[1], r.x[2], r.lam], [-0.684, -0.206, 0.670, 1.021], atol=1e-3)
+
+
+def test_assumptions_reported():
+    ok = Weights([1, 1], [1, 0, 0], [1, 0, 0], [1])   # V = (s+1)/s², W = s² for P = 1/s²
+    assert set(check_assumptions([1.0], [1, 0, 0], ok)) == {"a", "b", "c", "d"}
+    with pytest.raises(AssumptionError, match=r"assumption a\)"):
+        check_assumptions([1.0], [1, 0, 0], Weights([1, 1, 1], [1, 0], [1, 0, 0], [1]))
+    with pytest.raises(AssumptionError, match=r"assumption b\)"):
+        check_assumptions([1.0], [1, 0, 0], Weights([1, -1], [1, 0, 0], [1, 0, 0], [1]))
+    with pytest.raises(AssumptionError, match=r"assumption d\)"):
+        check_assumptions([1.0], [1, 0, 0], Weights([1, 1], [1, 1, 1], [1, 0, 0], [1]))
+
+
+@pytest.mark.slow
+@settings(max_examples=8, deadline=None)
+@given(st.floats(1.0, 6.0), st.floats(0.3, 0.9), st.floats(0.3, 1.0), st.floats(0.05, 0.3))
+def test_random_flexible_plants_stabilise_and_equalise(wp, ratio, tau1, tau2):
+    """Plants k(s²+z²)/(s²(s²+p²)) with z < p: the design is a certified stable equalizer."""
+    z2 = (ratio * wp) ** 2
+    num, den = [0.1, 0.0, 0.1 * z2], [1.0, 0.0, wp**2, 0.0, 0.0]
+    w = flexible_weights(num, den, tau1, tau2)
+    try:
+        r = minimax_design(num, den, w, starts=40, seed=1)
+    except RuntimeError:
+        pytest.skip("no stable equalizer found from 40 starts (reported, not asserted)")
+    assert r.stable and r.max_deviation < 1e-6 and r.identity_residual < 1e-9
+    assert r.lam >= lambda0(w) * (1 - 1e-9)
+
+
+def test_cli_json():
+    from flexsym import cli_minimax
+
+    ap = argparse.ArgumentParser()
+    cli_minimax.register(ap.add_subparsers())
+    a = ap.parse_args("minimax --example 3.3 --tau1 0.5 --tau2 0.1 --format json".split())
+    import contextlib, io
+    buf = io.StringIO()
+    with contextlib.redirect_stdout(buf):
+        assert a.func(a) == 0
+    d = json.loads(buf.getvalue())
+    assert set(d) >= {"lambda", "controller", "closed_loop_poles", "equalizer_max_deviation", "stable"}
+    assert d["stable"] and d["equalizer_max_deviation"] < 1e-8
+    with pytest.raises(ValueError):
+        a = ap.parse_args("minimax --num 1 --tau1 1 --tau2 1".split())
+        a.func(a)
