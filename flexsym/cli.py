@@ -178,13 +178,13 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
     out = Path(args.out)
     ctx = reg.ClaimContext(figure_dir=out / "figures")
     progress = None if args.quiet else _progress_printer()
-    results = reg.run_claims(selected, ctx, progress=progress)
+    results = reg.run_claims(selected, ctx, progress=progress, jobs=args.jobs)
     paths = write_report(results, out, timings=not args.no_timings)
     counts = {}
     for r in results:
         counts[r.outcome.verdict.value] = counts.get(r.outcome.verdict.value, 0) + 1
     print(f"{len(results)} claims: " + ", ".join(f"{v} {k}" for k, v in sorted(counts.items())))
-    print(f"wrote {paths['json']} and {paths['markdown']}")
+    print(f"wrote {paths['json']}, {paths['markdown']} and {paths['html']}")
     return 1 if counts.get("error") else 0
 
 
@@ -236,6 +236,7 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--only", metavar="CHAPTER", help="run one chapter, e.g. CH2")
     r.add_argument("--claim", metavar="ID", help="run a single claim")
     r.add_argument("--quiet", action="store_true", help="no progress bar")
+    r.add_argument("--jobs", type=int, default=1, help="run claims in N worker processes")
     r.add_argument("--no-timings", action="store_true",
                    help="omit per-claim timings from claims.json (byte-identical reruns)")
     r.set_defaults(func=_cmd_reproduce)

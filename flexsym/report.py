@@ -1,9 +1,13 @@
-"""Write the reproduction report: ``claims.json``, ``report.md`` and figures.
+"""Write the reproduction report: ``claims.json``, ``report.md``, ``report.html``, figures.
 
-The JSON schema (one object per claim) is documented in README.md.
+The JSON schema (one object per claim) is documented in README.md.  The HTML
+page is self-contained and offline: figures are embedded as data URIs and no
+script or stylesheet is fetched.
 """
 from __future__ import annotations
 
+import base64
+import html
 import json
 import platform
 from collections import Counter
@@ -12,7 +16,7 @@ from typing import Sequence
 
 from .claims import ClaimResult, Verdict
 
-__all__ = ["write_report", "summary_counts"]
+__all__ = ["write_report", "summary_counts", "write_html"]
 
 _ORDER = [Verdict.VERIFIED, Verdict.DEVIATION, Verdict.REFUTED, Verdict.NOT_CHECKABLE, Verdict.ERROR]
 
@@ -91,4 +95,73 @@ def write_report(results: Sequence[ClaimResult], out_dir: Path, *,
             lines += [f"![{cid}]({p})", ""]
     mpath = out_dir / "report.md"
     mpath.write_text("\n".join(lines) + "\n", encoding="utf-8")
-    return {"json": jpath, "markdown": mpath}
+    hpath = write_html(results, out_dir)
+    return {"json": jpath, "markdown": mpath, "html": hpath}
+
+
+_CSS = """
+body{font-family:system-ui,sans-serif;margin:2em auto;max-width:1200px;color:#222}
+table{border-collapse:collapse;margin:1em 0;width:100%}
+th,td{border:1px solid #ccc;padding:4px 6px;vertical-align:top;font-size:13px}
+th{background:#f0f0f0}
+.v-verified{background:#e3f6e3}.v-refuted{background:#fbe0e0}
+.v-reproduced-with-deviation{background:#fff5d6}.v-not-checkable{background:#eee}
+.v-error{background:#f3c0c0}
+img{max-width:560px;margin:6px;border:1px solid #ddd}
+code{font-size:12px}
+"""
+
+
+def _vclass(v: str) -> str:
+    return "v-" + v.replace(" ", "-")
+
+
+def write_html(results: Sequence[ClaimResult], out_dir: Path) -> Path:
+    """Write ``out_dir/report.html``: counts, the verdict table, errata and embedded figures."""
+    out_dir = Path(out_dir)
+    e = html.escape
+    counts = summary_counts(results)
+    head = "".join(f"<th>{e(v.value)}</th>" for v in _ORDER)
+    rows = []
+    for ch in ["all"] + sorted(k for k in counts if k != "all"):
+        rows.append(f"<tr><td>{e(ch)}</td>" + "".join(
+            f"<td>{counts[ch].get(v.value, 0)}</td>" for v in _ORDER) + "</tr>")
+    ledger = []
+    for r in results:
+        o = r.outcome
+        ledger.append(
+            f'<tr id="{e(r.claim.id)}" class="{_vclass(o.verdict.value)}"><td><code>{e(r.claim.id)}'
+            f"</code></td><td>{e(r.claim.source)}</td><td>{e(r.claim.statement)}</td>"
+            f"<td>{e(o.verdict.value)}</td><td>{e(o.printed)}</td><td>{e(o.computed)}</td>"
+            f"<td>{e(o.reason)}</td><td><code>{e(r.claim.check)}</code></td></tr>")
+    errata = [f"<tr><td><a href='#{e(r.claim.id)}'>{e(r.claim.id)}</a></td><td>{e(f.claim)}</td>"
+              f"<td>{e(f.printed)}</td><td>{e(f.computed)}</td><td>{e(f.why)}</td></tr>"
+              for r in results for f in r.outcome.findings]
+    figs = []
+    for r in results:
+        for rel in r.outcome.figures:
+            path = out_dir / rel
+            if path.is_file():
+                data = base64.b64encode(path.read_bytes()).decode("ascii")
+                figs.append(f"<figure><img alt='{e(rel)}' src='data:image/png;base64,{data}'>"
+                            f"<figcaption><a href='#{e(r.claim.id)}'>{e(r.claim.id)}</a></figcaption>"
+                            "</figure>")
+    doc = f"""<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>flexsym reproduction report</title>
+<style>{_CSS}</style></head><body>
+<h1>flexsym reproduction report</h1>
+<p>Every registered statement of the dissertation <em>Robust Control of Flexible Structures</em>
+with its verdict: printed and computed values side by side, and the reason.</p>
+<h2>Counts</h2><table id="counts"><tr><th>chapter</th>{head}</tr>{''.join(rows)}</table>
+<h2>Errata (misprints and errors found)</h2>
+<table id="errata"><tr><th>claim</th><th>statement</th><th>printed</th><th>correct</th>
+<th>evidence</th></tr>{''.join(errata) or '<tr><td colspan=5>none</td></tr>'}</table>
+<h2>Claims</h2>
+<table id="verdicts"><tr><th>id</th><th>source</th><th>statement</th><th>verdict</th>
+<th>printed</th><th>computed</th><th>reason</th><th>check</th></tr>{''.join(ledger)}</table>
+<h2>Figures</h2>{''.join(figs) or '<p>none</p>'}
+</body></html>
+"""
+    path = out_dir / "report.html"
+    path.write_text(doc, encoding="utf-8")
+    return path

@@ -204,16 +204,51 @@ def _run_one(c: Claim, ctx: ClaimContext) -> ClaimResult:
     return ClaimResult(c, out, time.perf_counter() - t0)
 
 
+def _run_by_id(claim_id: str, figure_dir):
+    """Worker of the parallel run: load the registry, run one claim, return picklable parts."""
+    load_all()
+    res = _run_one(_REGISTRY[claim_id], ClaimContext(figure_dir=figure_dir))
+    return claim_id, res.outcome, res.seconds
+
+
 def run_claims(claims: Iterable[Claim], ctx: ClaimContext | None = None,
-               progress: Callable[[int, int, Claim], None] | None = None) -> list[ClaimResult]:
-    """Run ``claims`` in order; ``progress(k, total, claim)`` is called before each."""
+               progress: Callable[[int, int, Claim], None] | None = None,
+               jobs: int = 1) -> list[ClaimResult]:
+    """Run ``claims``; ``progress(k, total, claim)`` is called as they start (or finish).
+
+    With ``jobs > 1`` independent claims run in that many worker processes; the
+    results are returned in the order of ``claims`` whatever order they finish
+    in, so the report does not depend on ``jobs``.
+    """
     ctx = ctx or ClaimContext()
     claims = list(claims)
-    results = []
-    for k, c in enumerate(claims):
-        if progress is not None:
-            progress(k, len(claims), c)
-        results.append(_run_one(c, ctx))
+    if isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1:
+        raise ValueError(f"jobs must be an integer >= 1, got {jobs!r}")
+    results: list[ClaimResult] = []
+    if jobs == 1 or len(claims) <= 1:
+        for k, c in enumerate(claims):
+            if progress is not None:
+                progress(k, len(claims), c)
+            results.append(_run_one(c, ctx))
+    else:
+        import concurrent.futures as cf
+        import multiprocessing
+
+        by_id = {c.id: c for c in claims}
+        done: dict[str, ClaimResult] = {}
+        mp = multiprocessing.get_context("spawn")
+        with cf.ProcessPoolExecutor(max_workers=jobs, mp_context=mp) as pool:
+            futs = [pool.submit(_run_by_id, c.id, ctx.figure_dir) for c in claims]
+            for k, fut in enumerate(cf.as_completed(futs)):
+                try:
+                    cid, outcome, secs = fut.result()
+                except Exception as exc:  # a worker that died is reported, never aborts
+                    cid = claims[futs.index(fut)].id
+                    outcome, secs = Outcome(Verdict.ERROR, "", "", f"worker failed: {exc}"), 0.0
+                done[cid] = ClaimResult(by_id[cid], outcome, secs)
+                if progress is not None:
+                    progress(k + 1, len(claims), by_id[cid])
+        results = [done[c.id] for c in claims]
     if progress is not None and claims:
         progress(len(claims), len(claims), claims[-1])
     return results
