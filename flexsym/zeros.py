@@ -311,27 +311,37 @@ def approximate_roots(omega2: np.ndarray, K: np.ndarray, newton_steps: int = 0) 
 
 
 def _symmetrise(approx: Sequence[complex]) -> list[complex]:
-    """Make the approximations exactly conjugate-symmetric (real ones exactly real)."""
-    z = [complex(a) for a in approx]
-    n = len(z)
-    out: list[complex | None] = [None] * n
-    used = [False] * n
-    for i in sorted(range(n), key=lambda k: -abs(z[k].imag)):
+    """Make the approximations exactly conjugate-symmetric (real ones exactly real).
+
+    A value whose imaginary part is below 1e-9 of the gap to its nearest
+    neighbour is made real; the others are paired with their nearest
+    conjugate partner (within 1e-6 relative) and averaged.  Only the starting
+    points change: the certificate decides what is real.
+    """
+    z = np.asarray(approx, dtype=complex)
+    n = z.size
+    dist = np.abs(z[:, None] - z[None, :])
+    np.fill_diagonal(dist, np.inf)
+    gap = dist.min(axis=1) if n > 1 else np.abs(z) + 1.0
+    conj = np.abs(z[None, :] - np.conj(z)[:, None])  # conj[i, j] = |z_j − conj(z_i)|
+    np.fill_diagonal(conj, np.inf)
+    out = z.copy()
+    used = np.zeros(n, dtype=bool)
+    for i in np.argsort(-np.abs(z.imag), kind="stable"):
         if used[i]:
             continue
-        gap = min((abs(z[j] - z[i]) for j in range(n) if j != i), default=abs(z[i]) or 1.0)
-        if abs(z[i].imag) <= 1e-9 * max(gap, 1e-300):
-            out[i], used[i] = complex(z[i].real, 0.0), True
+        used[i] = True
+        if abs(z[i].imag) <= 1e-9 * max(gap[i], 1e-300):
+            out[i] = z[i].real
             continue
-        cand = [j for j in range(n) if j != i and not used[j]]
-        j = min(cand, key=lambda k: abs(z[k] - z[i].conjugate())) if cand else None
-        if j is None or abs(z[j] - z[i].conjugate()) > 1e-6 * abs(z[i]):
-            out[i], used[i] = z[i], True  # no partner: leave it, the test will decide
-            continue
+        row = np.where(used, np.inf, conj[i])
+        j = int(np.argmin(row))
+        if not np.isfinite(row[j]) or row[j] > 1e-6 * abs(z[i]):
+            continue  # no partner: leave it, the test will decide
         m = complex((z[i].real + z[j].real) / 2, (abs(z[i].imag) + abs(z[j].imag)) / 2)
         out[i], out[j] = (m, m.conjugate()) if z[i].imag > 0 else (m.conjugate(), m)
-        used[i] = used[j] = True
-    return out  # type: ignore[return-value]
+        used[j] = True
+    return [complex(v) for v in out]
 
 
 def _inclusion_disks(pc, lc, zb):
@@ -403,9 +413,9 @@ def certify_roots(poly, approx: Sequence[complex], rel_radius: float = 1e-12,
 
     Returns
     -------
-    (list of flint.acb, int)
+    (list of flint.acb, int, flint.arb)
         One enclosure per root (a real root has an exactly zero imaginary
-        part), and the precision used.
+        part), the precision used, and the leading coefficient's enclosure.
 
     Raises
     ------
@@ -439,7 +449,7 @@ def certify_roots(poly, approx: Sequence[complex], rel_radius: float = 1e-12,
                 disks = _inclusion_disks(pc, flint.acb(lc), zb)
                 result = _accept(disks, rel_radius)
                 if result is not None:
-                    return result, prec
+                    return result, prec, lc
             prec *= 2
         raise CertificationError(
             f"could not certify all {n} roots to relative radius {rel_radius:g} "
@@ -497,9 +507,9 @@ def _classify(box) -> str:
 
 
 def _zero_set(n, x, poly, approx, rel_radius, prec, rebuild) -> ZeroSet:
-    boxes, used = certify_roots(poly, approx, rel_radius=rel_radius, prec=prec, rebuild=rebuild)
+    boxes, used, lead = certify_roots(poly, approx, rel_radius=rel_radius, prec=prec,
+                                      rebuild=rebuild)
     zs = sorted((Zero(b, _classify(b)) for b in boxes), key=lambda z: (abs(z.mid), z.mid.imag))
-    lead = poly.coeffs()[-1] if rebuild is None else rebuild(used).coeffs()[-1]
     return ZeroSet(n=n, x=float(x), zeros=tuple(zs), leading=lead, prec=used)
 
 
