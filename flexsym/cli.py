@@ -179,7 +179,19 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
     ctx = reg.ClaimContext(figure_dir=out / "figures")
     progress = None if args.quiet else _progress_printer()
     results = reg.run_claims(selected, ctx, progress=progress, jobs=args.jobs)
-    paths = write_report(results, out, timings=not args.no_timings)
+    full = args.only is None and args.claim is None
+    extras = []
+    if args.derivations if args.derivations is not None else full:
+        from .artifacts import build_derivations
+
+        extras += build_derivations(out / "derivations")
+    if args.notebooks if args.notebooks is not None else full:
+        from .artifacts import execute_notebooks
+
+        extras += execute_notebooks(out / "notebooks")
+    for line in extras:
+        print(line)
+    paths = write_report(results, out, timings=not args.no_timings, artifacts=extras)
     counts = {}
     for r in results:
         counts[r.outcome.verdict.value] = counts.get(r.outcome.verdict.value, 0) + 1
@@ -237,6 +249,10 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--claim", metavar="ID", help="run a single claim")
     r.add_argument("--quiet", action="store_true", help="no progress bar")
     r.add_argument("--jobs", type=int, default=1, help="run claims in N worker processes")
+    r.add_argument("--derivations", action=argparse.BooleanOptionalAction, default=None,
+                   help="build derivations/*.tex (+ PDF) into OUT/derivations (default: full runs)")
+    r.add_argument("--notebooks", action=argparse.BooleanOptionalAction, default=None,
+                   help="execute notebooks/*.py to OUT/notebooks/*.html (default: full runs)")
     r.add_argument("--no-timings", action="store_true",
                    help="omit per-claim timings from claims.json (byte-identical reruns)")
     r.set_defaults(func=_cmd_reproduce)

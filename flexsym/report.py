@@ -35,7 +35,7 @@ def _md_escape(text: str) -> str:
 
 
 def write_report(results: Sequence[ClaimResult], out_dir: Path, *,
-                 timings: bool = True) -> dict[str, Path]:
+                 timings: bool = True, artifacts: Sequence[str] = ()) -> dict[str, Path]:
     """Write ``claims.json`` and ``report.md`` into ``out_dir``.
 
     Parameters
@@ -44,6 +44,8 @@ def write_report(results: Sequence[ClaimResult], out_dir: Path, *,
     out_dir : Path
     timings : bool
         Include per-claim seconds in claims.json (False for byte-identical runs).
+    artifacts : sequence of str
+        Status lines of the derivations and notebooks built beside the report.
 
     Returns
     -------
@@ -88,6 +90,8 @@ def write_report(results: Sequence[ClaimResult], out_dir: Path, *,
                 cid, f.claim, f.printed, f.computed, f.why)) + " |")
     else:
         lines.append("None found.")
+    if artifacts:
+        lines += ["", "## Derivations and notebooks", ""] + [f"- {a}" for a in artifacts]
     figs = [(r.claim.id, p) for r in results for p in r.outcome.figures]
     if figs:
         lines += ["", "## Figures", ""]
@@ -95,7 +99,7 @@ def write_report(results: Sequence[ClaimResult], out_dir: Path, *,
             lines += [f"![{cid}]({p})", ""]
     mpath = out_dir / "report.md"
     mpath.write_text("\n".join(lines) + "\n", encoding="utf-8")
-    hpath = write_html(results, out_dir)
+    hpath = write_html(results, out_dir, artifacts)
     return {"json": jpath, "markdown": mpath, "html": hpath}
 
 
@@ -116,7 +120,7 @@ def _vclass(v: str) -> str:
     return "v-" + v.replace(" ", "-")
 
 
-def write_html(results: Sequence[ClaimResult], out_dir: Path) -> Path:
+def write_html(results: Sequence[ClaimResult], out_dir: Path, artifacts: Sequence[str] = ()) -> Path:
     """Write ``out_dir/report.html``: counts, the verdict table, errata and embedded figures."""
     out_dir = Path(out_dir)
     e = html.escape
@@ -146,6 +150,13 @@ def write_html(results: Sequence[ClaimResult], out_dir: Path) -> Path:
                 figs.append(f"<figure><img alt='{e(rel)}' src='data:image/png;base64,{data}'>"
                             f"<figcaption><a href='#{e(r.claim.id)}'>{e(r.claim.id)}</a></figcaption>"
                             "</figure>")
+    arts = "".join(f"<li>{e(a)}</li>" for a in artifacts)
+    links = [f"<a href='{e(sub)}/{e(p.name)}'>{e(p.name)}</a>"
+             for sub, pattern in (("derivations", "*.pdf"), ("derivations", "*.tex"),
+                                  ("notebooks", "*.html"))
+             for p in sorted((out_dir / sub).glob(pattern))]
+    if links:
+        arts += "<li>files: " + ", ".join(links) + "</li>"
     doc = f"""<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>flexsym reproduction report</title>
 <style>{_CSS}</style></head><body>
@@ -159,6 +170,7 @@ with its verdict: printed and computed values side by side, and the reason.</p>
 <h2>Claims</h2>
 <table id="verdicts"><tr><th>id</th><th>source</th><th>statement</th><th>verdict</th>
 <th>printed</th><th>computed</th><th>reason</th><th>check</th></tr>{''.join(ledger)}</table>
+<h2>Derivations and notebooks</h2><ul>{arts or '<li>not built in this run</li>'}</ul>
 <h2>Figures</h2>{''.join(figs) or '<p>none</p>'}
 </body></html>
 """
