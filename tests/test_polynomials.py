@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import sympy as sp
-from hypothesis import given, strategies as st
+from hypothesis import assume, given, strategies as st
 
 from flexsym.polynomials import (adjoint, polymul, solve_diophantine, spectral_factor, split_by_axis,
                                  sylvester, sylvester_exact, sylvester_report)
@@ -27,11 +27,14 @@ def test_lemma_3_2_exact(rp, rq):
 @given(st.floats(1e-10, 1e-1), st.floats(-3, 3))
 def test_lemma_3_2_near_common_root(delta, r):
     """σ_min(S) → 0 linearly as a root of Ψ approaches a root of Φ; the condition number reports it."""
+    # the premise: r + δ is the only near-common root — Ψ's other root (10) is ≥ 5.5 from every
+    # root of Φ, and r + δ must stay away from Φ's fixed root −2 (else they share a root)
+    assume(abs(r + 2.0) > 2 * delta + 0.1)
     Phi = np.poly([r, r + 1.5, -2.0])
-    near = sylvester_report(Phi, np.poly([r + delta, 4.0]))
+    near = sylvester_report(Phi, np.poly([r + delta, 10.0]))
     assert near.root_distance == pytest.approx(delta, rel=1e-6, abs=1e-12)
-    # Weyl: S(Φ, (s−r)(s−4)) is singular (Lemma 3.2), so σ_min(S_δ) ≤ ‖S_δ − S_0‖₂ = O(δ)
-    gap = np.linalg.norm(sylvester(Phi, np.poly([r + delta, 4.0])) - sylvester(Phi, np.poly([r, 4.0])), 2)
+    # Weyl: S(Φ, (s−r)(s−10)) is singular (Lemma 3.2), so σ_min(S_δ) ≤ ‖S_δ − S_0‖₂ = O(δ)
+    gap = np.linalg.norm(sylvester(Phi, np.poly([r + delta, 10.0])) - sylvester(Phi, np.poly([r, 10.0])), 2)
     assert near.smallest_sv <= gap * (1 + 1e-9) + 1e-13
 
 

@@ -1,0 +1,107 @@
+"""Tests of flexsym.minimax_hinf: the ε-shifted problem, slycot's H∞ γ against Kwakernaak's λ, figures."""
+from __future__ import annotations
+
+import functools
+
+import numpy as np
+import pytest
+
+from flexsym.minimax import Weights, check_assumptions, flexible_weights, minimax_design
+from flexsym.minimax_hinf import (HAVE_SLYCOT, HinfError, cost_profile, equalizer_plot,
+                                  equalizer_shift_track, mixsyn_design, shift_axis, shifted_problem)
+from flexsym.model import Beam, BeamModel
+
+needs_slycot = pytest.mark.skipif(not HAVE_SLYCOT, reason="slycot (python-control's H∞ solver SB10AD) "
+                                                          "is not installed")
+
+
+@functools.lru_cache(maxsize=None)
+def _ex33():
+    tf = BeamModel(Beam.dissertation_3ft(), 1).transfer_function(0.0)
+    num, den = np.array(tf.num[0][0], float), np.array(tf.den[0][0], float)
+    w = flexible_weights(num, den, 0.5, 0.1)
+    return num, den, w, minimax_design(num, den, w, starts=40, seed=0)
+
+
+def test_shift_axis_moves_only_axis_roots():
+    p = np.polymul([1.0, 3.0], [1.0, 0.0, 4.0, 0.0, 0.0])       # (s+3) s² (s²+4)
+    q = shift_axis(p, 0.05)
+    expected = np.poly([-3.0, -0.05, -0.05, -0.05 + 2j, -0.05 - 2j]).real   # (s+3)(s+.05)²((s+.05)²+4)
+    # the axis factor is rebuilt from computed roots; the double root at 0 carries ~√ε_mach ≈ 1.5e-8
+    assert np.allclose(q, expected, rtol=0, atol=1e-7)
+    assert np.allclose(shift_axis(p, 0.0), p)
+    with pytest.raises(ValueError):
+        shift_axis(p, -1.0)
+
+
+def test_shifted_problem_satisfies_assumptions_without_axis_factors():
+    num, den, w, _ = _ex33()
+    Pn, Pd, we = shifted_problem(num, den, w, 1e-2)
+    assert set(check_assumptions(Pn, Pd, we)) == {"a", "b", "c", "d"}
+    assert np.all(np.roots(Pd).real < 0) and np.all(np.roots(Pn).real < 0)
+    # V_ε S and W_ε T keep the form of the unshifted problem: β₁ = τ₁²Φ_ε, β₂ = Ψ_ε
+    assert np.allclose(we.beta1, 0.5**2 * Pd) and np.allclose(we.beta2, Pn)
+
+
+def test_cost_profile_of_the_equalizer_is_flat():
+    """Independent of the solver's grid: |VS|² + |WT|² = λ² on a grid it never saw."""
+    import control
+
+    num, den, w, r = _ex33()
+    omega = np.geomspace(3.7e-4, 2.9e3, 1511)
+    zs, zt = cost_profile(num, den, w, control.tf(r.rho, r.sigma), omega)
+    assert np.max(np.abs((zs + zt) / r.lam**2 - 1)) < 1e-9
+    assert np.all(zs > 0) and np.all(zt > 0)
+
+
+def test_equalizer_track_is_certified_and_continuous():
+    num, den, w, r0 = _ex33()
+    tr = equalizer_shift_track(num, den, w, r0, [1e-3, 1e-2])
+    for res in tr:
+        assert res.converged and res.stable and res.max_deviation < 1e-9
+    # λ(ε) → λ(0): the gap shrinks by about the factor of ε (a smooth, first-order dependence)
+    g3, g2 = (abs(res.lam / r0.lam - 1) for res in tr)
+    assert g3 < g2 and 5 < g2 / g3 < 20
+
+
+@needs_slycot
+def test_mixsyn_gamma_matches_lambda_of_the_shifted_problem():
+    num, den, w, r0 = _ex33()
+    (lam,) = [res.lam for res in equalizer_shift_track(num, den, w, r0, [1e-2])]
+    for realization in ("augw", "minimal"):
+        h = mixsyn_design(num, den, w, 1e-2, realization=realization)
+        assert h.stable
+        # any stabilising controller costs at least the optimum λ(ε); SB10AD's controller attains ~γ
+        assert h.achieved >= lam * (1 - 1e-9)
+        assert abs(h.gamma / lam - 1) < 1e-6, (realization, h.gamma, lam)
+        assert abs(h.achieved / h.gamma - 1) < 1e-3
+
+
+@needs_slycot
+def test_state_space_hinf_rejects_the_jw_axis_singularities():
+    num, den, w, _ = _ex33()
+    with pytest.raises(HinfError, match="full row rank"):
+        mixsyn_design(num, den, w, 0.0)
+
+
+@needs_slycot
+def test_mixsyn_design_argument_errors():
+    num, den, w, _ = _ex33()
+    with pytest.raises(ValueError, match="realization"):
+        mixsyn_design(num, den, w, 1e-2, realization="nope")
+    with pytest.raises(TypeError):
+        mixsyn_design(num, den, w, 1e-2, bogus=1)
+    # W·P improper (a₂ > b₂ + e): refused before any solver call
+    bad = Weights(w.alpha1, w.beta1, np.r_[w.alpha2, 0.0], w.beta2)
+    with pytest.raises(ValueError, match="improper"):
+        mixsyn_design(num, den, bad, 1e-2)
+
+
+def test_equalizer_plot_draws_the_flat_line():
+    import matplotlib.pyplot as plt
+
+    num, den, w, r = _ex33()
+    fig = equalizer_plot(r, num, den, w)
+    total = [ln for ln in fig.axes[0].get_lines() if ln.get_label() == "$|VS|^2+|WT|^2$"][0]
+    assert np.max(np.abs(np.asarray(total.get_ydata()) / r.lam**2 - 1)) < 1e-9
+    plt.close(fig)
