@@ -1,0 +1,40 @@
+"""Tests of flexsym.claims.ch3_minimax_statespace (Table 3.3/3.5 state-space columns)."""
+import numpy as np
+import pytest
+
+from flexsym.claims import ch3_minimax_statespace as m
+
+
+def test_ackermann_places_poles():
+    A, B, C = m._abc(1.0, 1)
+    roots = np.array([-1.0 + 2j, -1.0 - 2j, -3.0, -0.5])
+    K = m.ackermann(A, B, np.real(np.poly(roots))[1:])
+    got = np.sort_complex(np.linalg.eigvals(A - B @ K))
+    assert np.allclose(got, np.sort_complex(roots), atol=1e-8)
+
+
+def test_separation_on_design_model():
+    # on P_4 itself the closed loop is eig(A-BK) ∪ eig(A-LC) (separation principle)
+    pc, po = [-1.0, -2.0, -3.0, -4.0], [-1.5 + 1j, -1.5 - 1j, -5.0, -6.0]
+    p = np.r_[np.real(np.poly(pc))[1:], np.real(np.poly(po))[1:]]
+    z = np.sort_complex(m.closed_loop_poles(p, scale=1.0, n_modes=1))
+    assert np.allclose(z, np.sort_complex(np.r_[pc, po]), atol=1e-6)
+
+
+def test_bad_inputs_raise():
+    A, B, C = m._abc(1.0, 1)
+    with pytest.raises(ValueError):
+        m.ackermann(A, B, [1.0, 2.0])
+    with pytest.raises(ValueError):
+        m.observer_controller_gains(np.ones(7))
+
+
+def test_fit_low_poles_and_instability():
+    err, x = m.fit_statespace_design()[0]
+    pert = m.closed_loop_poles(np.asarray(x), scale=0.7)
+    printed = m._full(m._printed_table33()[0])
+    low = printed[np.abs(printed) < 12]
+    # each printed low pole has a fitted pole within half a unit of its last digit (0.005)
+    for p in low:
+        assert np.min(np.abs(pert - p)) < 0.5e-2 * np.sqrt(2)
+    assert pert.real.max() > 0  # the drop destabilises it, as printed
