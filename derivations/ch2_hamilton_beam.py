@@ -15,7 +15,6 @@ installed.  Exits with status 1 if any comparison fails.
 """
 from __future__ import annotations
 
-import argparse
 import sys
 from pathlib import Path
 from typing import Any, Sequence
@@ -30,7 +29,7 @@ except ImportError:  # running from a source checkout that is not installed
 
 from flexsym.hamilton import (  # noqa: E402
     check_against_printed, derive_beam_equations, printed_equations)
-from flexsym.latex import LatexDocument, compile_pdf, tex_engine  # noqa: E402
+from flexsym.latex import LatexDocument, derivation_main  # noqa: E402
 
 NAME = "ch2_hamilton_beam"
 _CASES = ((False, "General beam: rho(x), EI(x)"), (True, "Uniform beam: rho, EI constant"))
@@ -84,30 +83,9 @@ def build_document() -> tuple[LatexDocument, dict[str, dict[str, bool]]]:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Command-line entry point; returns the exit status."""
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", type=Path, default=ROOT / "build" / "derivations",
-                        help="output directory (default: build/derivations)")
-    parser.add_argument("--no-pdf", action="store_true", help="write the .tex only")
-    args = parser.parse_args(argv)
-    doc, results = build_document()
-    tex = doc.write(args.out / f"{NAME}.tex")
-    print(f"wrote {tex}")
-    failed = [f"{case}: ({key})" for case, v in results.items() for key, ok in v.items()
-              if not ok]
-    for case, verdicts in results.items():
-        print(case + ": " + ", ".join(f"({k}) {'PASS' if ok else 'FAIL'}"
-                                      for k, ok in verdicts.items()))
-    if args.no_pdf:
-        pass
-    elif tex_engine() is None:
-        print("no TeX engine (latexmk/pdflatex) found: PDF not built")
-    else:
-        print(f"wrote {compile_pdf(tex)}")
-    if failed:
-        print("FAILED: " + "; ".join(failed))
-        return 1
-    return 0
+    """Command-line entry point (``--out DIR``, ``--no-pdf``); returns the exit status."""
+    return derivation_main(argv, name=NAME, doc=__doc__, build=lambda out: build_document()[0],
+                           default_out=ROOT / "build" / "derivations")
 
 
 if __name__ == "__main__":

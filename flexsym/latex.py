@@ -321,6 +321,8 @@ def derivation_main(argv: Sequence[str] | None, *, name: str, doc: str,
         print("no TeX engine (latexmk/pdflatex) installed: PDF not compiled")
     else:
         print(f"compiled {compile_pdf(tex)}")
+    for label, ok in document.verdicts:
+        print(f"{'PASS' if ok else 'FAIL'}: {label}")
     failed = [label for label, ok in document.verdicts if not ok]
     for label in failed:
         print(f"FAILED: {label}", file=sys.stderr)
