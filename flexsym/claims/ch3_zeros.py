@@ -98,8 +98,9 @@ def sp_terms(d) -> list:
 
 _FINDING_TAGS = {"ch3.eq3.8": ("degree",), "ch3.eq3.13": ("Fig. 3.6",), "ch3.eq3.15": ("infinity",),
                  "ch3.an_coefficients": ()}
-for _cid in _NUM_IDS:
-    _numerator_claim(_cid)
+for _cid in _NUM_IDS:  # module attributes, so each claim's "check" name resolves
+    _fn = _numerator_claim(_cid)
+    globals()[_fn.__name__] = _fn
 
 
 @claim("ch3.lemma3.1", chapter=CH, source="§3.1.1, Lemma 3.1",
