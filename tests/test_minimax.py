@@ -6,7 +6,7 @@ import json
 
 import numpy as np
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, reject, settings, strategies as st
 
 from flexsym.minimax import (AssumptionError, Weights, check_assumptions, double_integrator_weights,
                              flexible_weights, lambda0, minimax_design, minimax_direct,
@@ -55,7 +55,9 @@ def test_random_flexible_plants_stabilise_and_equalise(wp, ratio, tau1, tau2):
     try:
         r = minimax_design(num, den, w, starts=40, seed=1)
     except RuntimeError:
-        pytest.skip("no stable equalizer found from 40 starts (reported, not asserted)")
+        # the seeded search found no stable equalizer: discard this example (Hypothesis fails
+        # the test as unsatisfiable if that happens for most plants, so it cannot pass vacuously)
+        reject()
     assert r.stable and r.max_deviation < 1e-6 and r.identity_residual < 1e-9
     assert r.lam >= lambda0(w) * (1 - 1e-9)
 
