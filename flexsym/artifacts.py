@@ -9,6 +9,8 @@ from __future__ import annotations
 import contextlib
 import importlib.util
 import io
+import os
+import tempfile
 from pathlib import Path
 
 __all__ = ["project_root", "build_derivations", "execute_notebooks"]
@@ -55,6 +57,7 @@ def execute_notebooks(out_dir: Path, timeout: int = 900) -> list[str]:
     try:
         import jupytext
         import nbformat
+        from jupyter_client import KernelManager
         from nbclient import NotebookClient
         from nbconvert import HTMLExporter
     except ImportError as exc:
@@ -65,8 +68,16 @@ def execute_notebooks(out_dir: Path, timeout: int = 900) -> list[str]:
     for path in sorted((root / "notebooks").glob("*.py")):
         nb = jupytext.read(path)
         try:
-            NotebookClient(nb, timeout=timeout, kernel_name="python3",
-                           resources={"metadata": {"path": str(path.parent)}}).execute()
+            with tempfile.TemporaryDirectory(prefix="flexsym-kernel-") as sock:
+                # local IPC sockets: nothing listens on TCP (and ipykernel has no warning to print)
+                km = KernelManager(kernel_name="python3", transport="ipc",
+                                   ip=os.path.join(sock, "k"))
+                try:
+                    NotebookClient(nb, km=km, timeout=timeout,
+                                   resources={"metadata": {"path": str(path.parent)}}).execute()
+                finally:  # the client does not own km, so it leaves the kernel running
+                    if km.has_kernel:
+                        km.shutdown_kernel(now=True)
             status = "executed"
         except Exception as exc:  # the partially executed notebook is still written
             status = f"FAILED: {type(exc).__name__}"

@@ -8,6 +8,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import json
+import os
 import sys
 import time
 from pathlib import Path
@@ -162,6 +163,26 @@ def _cmd_loci(args: argparse.Namespace) -> int:
     return 0
 
 
+def _usable_cpus() -> int:
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # not on Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def _jobs(text: str) -> int | str:
+    """``--jobs`` value: a positive integer or ``auto``."""
+    if text == "auto":
+        return text
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a positive integer or 'auto', got {text!r}")
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"expected a positive integer or 'auto', got {n}")
+    return n
+
+
 def _cmd_reproduce(args: argparse.Namespace) -> int:
     from . import claims as reg
 
@@ -178,7 +199,8 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
     out = Path(args.out)
     ctx = reg.ClaimContext(figure_dir=out / "figures")
     progress = None if args.quiet else _progress_printer()
-    results = reg.run_claims(selected, ctx, progress=progress, jobs=args.jobs)
+    jobs = min(_usable_cpus(), len(selected)) if args.jobs == "auto" else args.jobs
+    results = reg.run_claims(selected, ctx, progress=progress, jobs=max(1, jobs))
     full = args.only is None and args.claim is None
     extras = []
     if args.derivations if args.derivations is not None else full:
@@ -246,9 +268,12 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--out", default="reproduce-out", help="output directory (default reproduce-out)")
     r.add_argument("--list", action="store_true", help="print the ledger of claims and exit")
     r.add_argument("--only", metavar="CHAPTER", help="run one chapter, e.g. CH2")
-    r.add_argument("--claim", metavar="ID", help="run a single claim")
+    r.add_argument("--claim", metavar="ID", action="append",
+                   help="run this claim (repeat for several)")
     r.add_argument("--quiet", action="store_true", help="no progress bar")
-    r.add_argument("--jobs", type=int, default=1, help="run claims in N worker processes")
+    r.add_argument("--jobs", type=_jobs, default="auto",
+                   help="run claims in N worker processes (default auto: one per usable CPU, "
+                        f"here {_usable_cpus()}); the report does not depend on N")
     r.add_argument("--derivations", action=argparse.BooleanOptionalAction, default=None,
                    help="build derivations/*.tex (+ PDF) into OUT/derivations (default: full runs)")
     r.add_argument("--notebooks", action=argparse.BooleanOptionalAction, default=None,

@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Sequence
 
 from .claims import ClaimResult, Verdict
+from .mathrender import html_math
 
 __all__ = ["write_report", "summary_counts", "write_html"]
 
@@ -30,8 +31,27 @@ def summary_counts(results: Sequence[ClaimResult]) -> dict[str, dict[str, int]]:
     return out
 
 
+def _prose_rows(results: Sequence[ClaimResult]) -> list:
+    """Ledger entries of the text's numerical statements that this run decides.
+
+    A full run shows every entry; a partial run those that name a claim it ran.
+    """
+    from .claims import registry
+    from .claims.prose import ledger
+
+    ran = {r.claim.id for r in results}
+    if ran >= set(registry()):
+        return list(ledger())
+    return [e for e in ledger() if set(e.claims) & ran]
+
+
 def _md_escape(text: str) -> str:
     return text.replace("|", "\\|").replace("\n", " ")
+
+
+def _md_with_tex(text: str, tex: str) -> str:
+    """A markdown cell: the text, then the equation as ``$…$`` if there is one."""
+    return text + (f" ${tex}$" if tex else "")
 
 
 def write_report(results: Sequence[ClaimResult], out_dir: Path, *,
@@ -80,16 +100,27 @@ def write_report(results: Sequence[ClaimResult], out_dir: Path, *,
     for r in results:
         o = r.outcome
         lines.append("| " + " | ".join(_md_escape(s) for s in (
-            r.claim.id, r.claim.source, o.verdict.value, o.printed, o.computed, o.reason)) + " |")
+            r.claim.id, r.claim.source, o.verdict.value, _md_with_tex(o.printed, o.printed_tex),
+            _md_with_tex(o.computed, o.computed_tex), o.reason)) + " |")
     findings = [(r.claim.id, f) for r in results for f in r.outcome.findings]
     lines += ["", "## Errata (misprints and errors found)", ""]
     if findings:
         lines += ["| claim id | statement | printed | correct | evidence |", "|---|---|---|---|---|"]
         for cid, f in findings:
             lines.append("| " + " | ".join(_md_escape(s) for s in (
-                cid, f.claim, f.printed, f.computed, f.why)) + " |")
+                cid, f.claim, _md_with_tex(f.printed, f.printed_tex),
+                _md_with_tex(f.computed, f.computed_tex), f.why)) + " |")
     else:
         lines.append("None found.")
+    prose = _prose_rows(results)
+    if prose:
+        lines += ["", "## Numerical statements of the text", "",
+                  f"{len(prose)} statements of the prose (line of the thesis file, quote) and the "
+                  "claims that decide them, or why none is needed.", "",
+                  "| line | quote | decided by | note |", "|---|---|---|---|"]
+        for e in prose:
+            lines.append("| " + " | ".join(_md_escape(s) for s in (
+                str(e.line), e.quote, ", ".join(e.claims) or "—", e.reason)) + " |")
     if artifacts:
         lines += ["", "## Derivations and notebooks", ""] + [f"- {a}" for a in artifacts]
     figs = [(r.claim.id, p) for r in results for p in r.outcome.figures]
@@ -111,13 +142,33 @@ th{background:#f0f0f0}
 .v-verified{background:#e3f6e3}.v-refuted{background:#fbe0e0}
 .v-reproduced-with-deviation{background:#fff5d6}.v-not-checkable{background:#eee}
 .v-error{background:#f3c0c0}
-img{max-width:560px;margin:6px;border:1px solid #ddd}
+figure img{max-width:560px;margin:6px;border:1px solid #ddd}
 code{font-size:12px}
+.math{display:block;max-width:100%;overflow-x:auto;margin-top:4px}
+.math img.eq{vertical-align:middle}
+.matrix{display:inline-block;position:relative;padding:0 5px;margin:0 3px;vertical-align:middle}
+.matrix::before,.matrix::after{content:"";position:absolute;top:0;bottom:0;width:5px;
+  border:1.5px solid #222}
+.matrix::before{left:0;border-right:none}.matrix::after{right:0;border-left:none}
+.matrix .grid{display:inline-grid;align-items:center;justify-items:center}
+.matrix .grid>span{padding:1px 5px}
 """
 
 
 def _vclass(v: str) -> str:
     return "v-" + v.replace(" ", "-")
+
+
+def _cell(text: str, tex: str) -> str:
+    """An HTML cell body: the text, and the equation typeset below it if there is one.
+
+    A long text beside an equation (SymPy's plain-text form of it) is folded
+    into a ``<details>`` element: the typeset form is the one to read.
+    """
+    if tex and len(text) > 60:
+        return (html_math(tex) + "<details><summary>as text</summary>"
+                f"{html.escape(text)}</details>")
+    return html.escape(text) + html_math(tex)
 
 
 def write_html(results: Sequence[ClaimResult], out_dir: Path, artifacts: Sequence[str] = ()) -> Path:
@@ -136,10 +187,12 @@ def write_html(results: Sequence[ClaimResult], out_dir: Path, artifacts: Sequenc
         ledger.append(
             f'<tr id="{e(r.claim.id)}" class="{_vclass(o.verdict.value)}"><td><code>{e(r.claim.id)}'
             f"</code></td><td>{e(r.claim.source)}</td><td>{e(r.claim.statement)}</td>"
-            f"<td>{e(o.verdict.value)}</td><td>{e(o.printed)}</td><td>{e(o.computed)}</td>"
+            f"<td>{e(o.verdict.value)}</td><td>{_cell(o.printed, o.printed_tex)}</td>"
+            f"<td>{_cell(o.computed, o.computed_tex)}</td>"
             f"<td>{e(o.reason)}</td><td><code>{e(r.claim.check)}</code></td></tr>")
     errata = [f"<tr><td><a href='#{e(r.claim.id)}'>{e(r.claim.id)}</a></td><td>{e(f.claim)}</td>"
-              f"<td>{e(f.printed)}</td><td>{e(f.computed)}</td><td>{e(f.why)}</td></tr>"
+              f"<td>{_cell(f.printed, f.printed_tex)}</td><td>{_cell(f.computed, f.computed_tex)}</td>"
+              f"<td>{e(f.why)}</td></tr>"
               for r in results for f in r.outcome.findings]
     figs = []
     for r in results:
@@ -150,6 +203,10 @@ def write_html(results: Sequence[ClaimResult], out_dir: Path, artifacts: Sequenc
                 figs.append(f"<figure><img alt='{e(rel)}' src='data:image/png;base64,{data}'>"
                             f"<figcaption><a href='#{e(r.claim.id)}'>{e(r.claim.id)}</a></figcaption>"
                             "</figure>")
+    verdict_of = {r.claim.id: r.outcome.verdict.value for r in results}
+    prose = [f"<tr><td>{p.line}</td><td>{e(p.quote)}</td><td>" + ", ".join(
+        f"<a href='#{e(c)}' class='{_vclass(verdict_of.get(c, ''))}'>{e(c)}</a>" for c in p.claims)
+        + f"</td><td>{e(p.reason)}</td></tr>" for p in _prose_rows(results)]
     arts = "".join(f"<li>{e(a)}</li>" for a in artifacts)
     links = [f"<a href='{e(sub)}/{e(p.name)}'>{e(p.name)}</a>"
              for sub, pattern in (("derivations", "*.pdf"), ("derivations", "*.tex"),
@@ -170,6 +227,11 @@ with its verdict: printed and computed values side by side, and the reason.</p>
 <h2>Claims</h2>
 <table id="verdicts"><tr><th>id</th><th>source</th><th>statement</th><th>verdict</th>
 <th>printed</th><th>computed</th><th>reason</th><th>check</th></tr>{''.join(ledger)}</table>
+<h2>Numerical statements of the text</h2>
+<p>{len(prose)} numerical statements of the prose (line of the thesis file and a verbatim quote),
+each with the claims that decide it (coloured by verdict) or the reason none is needed.</p>
+<table id="prose"><tr><th>line</th><th>quote</th><th>decided by</th><th>note</th></tr>
+{''.join(prose)}</table>
 <h2>Derivations and notebooks</h2><ul>{arts or '<li>not built in this run</li>'}</ul>
 <h2>Figures</h2>{''.join(figs) or '<p>none</p>'}
 </body></html>

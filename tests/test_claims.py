@@ -10,7 +10,8 @@ from flexsym import claims as reg
 from flexsym.cli import main
 
 REQUIRED_KEYS = {"id", "chapter", "source", "statement", "printed", "computed", "verdict",
-                 "reason", "check", "findings", "figures", "seconds"}
+                 "reason", "printed_tex", "computed_tex", "check", "findings", "figures", "seconds"}
+FINDING_KEYS = {"claim", "printed", "computed", "why", "printed_tex", "computed_tex"}
 VERDICTS = {v.value for v in reg.Verdict}
 
 
@@ -37,6 +38,26 @@ def test_full_reproduce(tmp_path):
         assert set(c) == REQUIRED_KEYS and c["reason"].strip()
         for fig in c["figures"]:
             assert (out / fig).is_file()
+    # every equation of the ledger is typeset (none falls back to TeX source)
+    page = (out / "report.html").read_text(encoding="utf-8")
+    from flexsym.claims.prose import ledger
+
+    md = (out / "report.md").read_text(encoding="utf-8")
+    assert f"{len(ledger())} statements of the prose" in md
+    # derivations as .tex (+ .pdf with a TeX engine) and every notebook executed to HTML
+    from flexsym.artifacts import project_root
+    from flexsym.latex import tex_engine
+
+    root = project_root()
+    for script in (root / "derivations").glob("ch*.py"):
+        assert (out / "derivations" / f"{script.stem}.tex").is_file(), script.stem
+        if tex_engine():
+            assert (out / "derivations" / f"{script.stem}.pdf").is_file(), script.stem
+    for nb in (root / "notebooks").glob("*.py"):
+        assert (out / "notebooks" / f"{nb.stem}.html").is_file(), nb.stem
+    assert "FAILED" not in md and "A CHECK FAILED" not in md
+    assert "tex-fallback" not in page
+    assert sum(bool(c["printed_tex"]) + bool(c["computed_tex"]) for c in doc["claims"]) >= 20
 
 
 def test_reproduce_writes_chapter_two(report):
@@ -57,7 +78,7 @@ def test_claims_json_schema(report):
         assert c["verdict"] in VERDICTS and c["verdict"] != "error", (c["id"], c["reason"])
         assert c["reason"].strip() and c["statement"].strip() and c["source"].strip()
         for f in c["findings"]:
-            assert set(f) == {"claim", "printed", "computed", "why"}
+            assert set(f) == FINDING_KEYS
         for fig in c["figures"]:
             assert (out / fig).is_file()
 
@@ -87,12 +108,35 @@ def test_duplicate_ids_rejected():
         reg.claim(existing.id, chapter="x", source="x", statement="x")(lambda ctx: None)
 
 
+# one claim per claim module, including seeded random searches and a figure
+DETERMINISM_SUBSET = ("ch2.k_values", "ch2.eq2.17", "ch2.thm2.2", "ch3.ex3.1.x0.55",
+                      "ch3.lemma3.3", "ch3.lemma3.2", "ch3.table3.1.direct", "ch4.eq4.13",
+                      "ch4.table4.1")
+
+
 def test_deterministic_output(tmp_path):
-    """Two runs of the same claims give byte-identical claims.json without timings."""
-    texts = []
-    for k in range(2):
+    """Two runs of a subset, serial and in 2 processes, give byte-identical files.
+
+    claims.json (without timings), report.md and every figure must agree: the
+    seeded searches repeat and the result does not depend on ``--jobs``.
+    """
+    runs = []
+    for k, jobs in enumerate(("1", "2")):
         out = tmp_path / f"r{k}"
-        assert main(["reproduce", "--out", str(out), "--quiet", "--no-timings",
-                     "--claim", "ch2.k_values"]) == 0
-        texts.append((out / "claims.json").read_bytes())
-    assert texts[0] == texts[1]
+        args = ["reproduce", "--out", str(out), "--quiet", "--no-timings", "--jobs", jobs]
+        for cid in DETERMINISM_SUBSET:
+            args += ["--claim", cid]
+        assert main(args) == 0
+        files = sorted(p for p in out.rglob("*") if p.is_file())
+        runs.append({p.relative_to(out).as_posix(): p.read_bytes() for p in files})
+    assert set(runs[0]) == set(runs[1])
+    assert "claims.json" in runs[0] and any(k.startswith("figures/") for k in runs[0])
+    assert [k for k in runs[0] if runs[0][k] != runs[1][k]] == []
+    ids = [c["id"] for c in json.loads(runs[0]["claims.json"])["claims"]]
+    assert ids == list(DETERMINISM_SUBSET)
+
+
+def test_claim_selection_errors_are_clear():
+    with pytest.raises(ValueError, match="unknown claim ids 'nope', 'nada'"):
+        reg.select(claim_id=["ch2.k_values", "nope", "nada"])
+    assert [c.id for c in reg.select(claim_id=["ch2.k_values", "ch2.k_values"])] == ["ch2.k_values"]

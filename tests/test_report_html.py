@@ -25,6 +25,8 @@ def report(tmp_path_factory):
 def test_html_is_self_contained(report):
     page = (report / "report.html").read_text(encoding="utf-8")
     assert "<table id=\"verdicts\">" in page and "Errata" in page
+    assert "<table id=\"prose\">" in page  # the text's numerical statements and their claims
+    assert "tex-fallback" not in page and page.count("<img class='eq'") >= 10
     assert not re.search(r"""(src|href)=['"]https?://""", page)  # nothing fetched at view time
     n_figs = sum(len(c["figures"]) for c in json.loads((report / "claims.json").read_text())["claims"])
     assert page.count("data:image/png;base64,") == n_figs

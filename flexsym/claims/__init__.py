@@ -36,7 +36,7 @@ __all__ = [
     "CHAPTER_MODULES",
 ]
 
-CHAPTER_MODULES = ("ch2", "ch2_spillover", "ch3_zeros", "ch3_minimax", "ch3_minimax_hinf", "ch3_minimax_statespace", "ch3_leadlag", "ch4", "coverage")
+CHAPTER_MODULES = ("ch2", "ch2_spillover", "ch3_zeros", "ch3_minimax", "ch3_minimax_hinf", "ch3_minimax_statespace", "ch3_leadlag", "ch4", "coverage", "prose")
 """Claim modules (under :mod:`flexsym.claims`) loaded by :func:`load_all`."""
 
 
@@ -58,6 +58,10 @@ class Finding:
     printed: str
     computed: str
     why: str
+    printed_tex: str = ""
+    """The printed form as LaTeX (mathtext subset, see :mod:`flexsym.mathrender`), if any."""
+    computed_tex: str = ""
+    """The correct form as LaTeX, produced from the derived SymPy object, if any."""
 
 
 @dataclass(frozen=True)
@@ -71,6 +75,10 @@ class Outcome:
     findings: tuple[Finding, ...] = ()
     figures: tuple[str, ...] = ()
     details: dict = field(default_factory=dict)
+    printed_tex: str = ""
+    """The printed equation as LaTeX (typed from [Thesis]_: it is what is printed), if any."""
+    computed_tex: str = ""
+    """The derived equation as LaTeX, printed from the SymPy result (never typed), if any."""
 
 
 @dataclass(frozen=True)
@@ -131,6 +139,8 @@ class ClaimResult:
             "computed": o.computed,
             "verdict": o.verdict.value,
             "reason": o.reason,
+            "printed_tex": o.printed_tex,
+            "computed_tex": o.computed_tex,
             "check": self.claim.check,
             "findings": [asdict(f) for f in o.findings],
             "figures": list(o.figures),
@@ -175,13 +185,19 @@ def load_all() -> dict[str, Claim]:
     return registry()
 
 
-def select(only: str | None = None, claim_id: str | None = None) -> list[Claim]:
-    """Claims of chapter ``only`` (e.g. ``"CH2"``, case-insensitive) or the one ``claim_id``."""
+def select(only: str | None = None, claim_id: str | Iterable[str] | None = None) -> list[Claim]:
+    """Claims of chapter ``only`` (e.g. ``"CH2"``, case-insensitive) or those with ``claim_id``.
+
+    ``claim_id`` is one id or several (in the order given, duplicates dropped).
+    """
     claims = list(load_all().values())
     if claim_id is not None:
-        if claim_id not in _REGISTRY:
-            raise ValueError(f"unknown claim id {claim_id!r}")
-        return [_REGISTRY[claim_id]]
+        ids = [claim_id] if isinstance(claim_id, str) else list(dict.fromkeys(claim_id))
+        unknown = [i for i in ids if i not in _REGISTRY]
+        if unknown:
+            raise ValueError(f"unknown claim id {unknown[0]!r}" if len(unknown) == 1 else
+                             f"unknown claim ids {', '.join(map(repr, unknown))}")
+        return [_REGISTRY[i] for i in ids]
     if only is not None:
         chap = only.lower()
         claims = [c for c in claims if c.chapter.lower() == chap]

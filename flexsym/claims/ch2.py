@@ -5,6 +5,8 @@ registry.  The §2.3–2.4 spillover theorems are registered by their own module
 """
 from __future__ import annotations
 
+import dataclasses
+
 import mpmath
 import numpy as np
 
@@ -13,6 +15,7 @@ from ..modes import (
     Phi, derive_kL_asymptotic, derive_modes, kL, kL_arb, kL_asymptotic, kL_offset,
     mode_shape_mp,
 )
+from ..mathrender import tex
 from . import Finding, Outcome, Verdict, claim
 
 __all__: list[str] = []
@@ -31,7 +34,7 @@ def _verdict(ok: bool) -> Verdict:
 def check_hamilton(ctx):
     import sympy as sp
 
-    from ..hamilton import check_against_printed, derive_beam_equations
+    from ..hamilton import check_against_printed, derive_beam_equations, printed_equations
 
     results, findings = {}, []
     for uniform in (False, True):
@@ -40,8 +43,11 @@ def check_hamilton(ctx):
         for key, ok in check_against_printed(d).items():
             results[f"{tag}:{key}"] = ok
         findings += [Finding(claim=str(f["claim"]), printed=sp.sstr(f["printed"]),
-                             computed=sp.sstr(f["computed"]), why=str(f["why"]))
+                             computed=sp.sstr(f["computed"]), why=str(f["why"]),
+                             printed_tex=tex(f["printed"]), computed_tex=tex(f["computed"]))
                      for f in d.findings]
+        if not uniform:
+            general, printed = d, printed_equations(False)
     failed = [k for k, ok in results.items() if not ok]
     # a finding is recorded once (general case first); the overall sign of (2.12)–(2.14) is a
     # convention (each expression is set to zero), kept as a note, not an erratum
@@ -60,7 +66,9 @@ def check_hamilton(ctx):
         reason=("derived by SymPy (variation + integrations by parts in code); zero difference "
                 "with every printed equation (up to the overall sign of an expression set to 0)"
                 if not failed else f"differs: {', '.join(failed)}"),
-        findings=unique, details={"notes": sorted(set(notes))})
+        findings=unique, details={"notes": sorted(set(notes))},
+        printed_tex=tex([sp.Eq(printed["2.13"], 0), sp.Eq(printed["2.14"], 0)]),
+        computed_tex=tex([general.rigid_body_equation, general.field_equation]))
 
 
 @claim("ch2.hamilton.bc", chapter=CH, source="§2.1.1, eq. (2.4)",
@@ -70,18 +78,34 @@ def check_natural_bc(ctx):
 
     from ..hamilton import check_against_printed, derive_beam_equations
 
-    oks, shown = [], []
+    from ..hamilton import printed_equations
+
+    oks, shown, eqs = [], [], []
     for uniform in (False, True):
         d = derive_beam_equations(uniform=uniform)
         oks.append(check_against_printed(d)["bc_L"])
         shown.append(", ".join(f"{sp.sstr(b)} = 0" for b in d.boundary_conditions))
+        eqs.append([sp.Eq(b, 0) for b in d.boundary_conditions])
     return Outcome(
         _verdict(all(oks)),
         printed="w_xx(t,L) = w_xxx(t,L) = 0",
         computed=f"general: {shown[0]}; uniform: {shown[1]}",
         reason="coefficients of δw_x(t,L) and δw(t,L) in the boundary terms that the "
                "integrations by parts produce; equivalent to the printed pair since EI(L) > 0 "
-               "(determinant −EI(L)²)")
+               "(determinant −EI(L)²)",
+        printed_tex=tex([sp.Eq(u, 0) for u in printed_equations(False)["bc_L"]]),
+        computed_tex=tex(eqs[0]))
+
+
+def _one_fraction(expr):
+    """``expr`` over a common denominator, for display (the value is unchanged)."""
+    import sympy as sp
+
+    return sp.factor(sp.together(expr))
+
+
+def _signed(t: str) -> str:
+    return " " + t if t.lstrip().startswith("-") else " + " + t
 
 
 def _modes_check(key: str) -> bool:
@@ -92,12 +116,18 @@ def _modes_check(key: str) -> bool:
        statement="The clamped-free eigenproblem φ'''' = k⁴φ with (2.4) has the characteristic "
                  "equation cos kL cosh kL + 1 = 0")
 def check_characteristic(ctx):
+    import sympy as sp
+
+    from ..modes import printed_characteristic
+
     d = derive_modes()
     ok = _modes_check("det = 2k^6 (cos kL cosh kL + 1)") and _modes_check(
         "characteristic equation equals printed (2.18)")
     return Outcome(_verdict(ok), "cos k_iL cosh k_iL + 1 = 0",
                    f"det(boundary matrix) = {d.determinant}",
-                   "SymPy: 4×4 boundary determinant of the general solution of (2.16)")
+                   "SymPy: 4×4 boundary determinant of the general solution of (2.16)",
+                   printed_tex=tex(sp.Eq(printed_characteristic(), 0)),
+                   computed_tex=r"\det B = " + tex(sp.factor(d.determinant)))
 
 
 @claim("ch2.eq2.17", chapter=CH, source="§2.1.1, eq. (2.17)",
@@ -106,9 +136,13 @@ def check_characteristic(ctx):
 def check_mode_shape(ctx):
     ok = _modes_check("mode shape equals printed (2.17)") and _modes_check(
         "fourth BC holds on roots of (2.18)")
+    from ..modes import printed_mode_shape
+
     out = Outcome(_verdict(ok), "(2.17)", "null vector of the boundary matrix",
                   "zero difference with (2.17); the 4th condition holds modulo (2.18) "
-                  "(Gröbner reduction)")
+                  "(Gröbner reduction)",
+                  printed_tex=r"\phi = " + tex(printed_mode_shape()),
+                  computed_tex=r"\phi = " + tex(_one_fraction(derive_modes().mode_shape)))
     if ctx.figure_dir is not None:
         out = _with_mode_figure(ctx, out)
     return out
@@ -118,8 +152,7 @@ def _with_mode_figure(ctx, out: Outcome) -> Outcome:
     from ..plots import mode_shapes_plot
 
     rel = ctx.save_figure(mode_shapes_plot(5), "ch2_mode_shapes")
-    return Outcome(out.verdict, out.printed, out.computed, out.reason, out.findings,
-                   out.figures + ((rel,) if rel else ()))
+    return dataclasses.replace(out, figures=out.figures + ((rel,) if rel else ()))
 
 
 @claim("ch2.orthogonality", chapter=CH, source="§2.1.1, text before (2.16)",
@@ -154,6 +187,8 @@ def check_normalisation(ctx):
        statement="Φ_i = (1/L)∫φ_i dx = 2(cosh k_iL + cos k_iL)/(k_iL(sinh k_iL + sin k_iL)) "
                  "and is positive for all i")
 def check_Phi(ctx):
+    from ..modes import printed_Phi
+
     ok = _modes_check("Φ equals the form printed in the proof of Thm 3.1")
     # positivity: Φ_i = 2σ_i/(k_iL) with σ_i > 0 since cosh u + cos u > 0, sinh u + sin u > 0 (u>0)
     vals = [Phi(i) for i in range(1, 1001)]
@@ -161,7 +196,9 @@ def check_Phi(ctx):
     return Outcome(_verdict(ok and pos), "2(cosh+cos)/(kL(sinh+sin)) > 0",
                    f"zero difference; Φ_1 = {vals[0]:.12f}, min over i ≤ 1000 = {min(vals):.3e}",
                    "closed form proved modulo (2.18); Φ_i = 2σ_i/(k_iL) > 0 because "
-                   "cosh u + cos u > 0 and sinh u + sin u > 0 for u > 0")
+                   "cosh u + cos u > 0 and sinh u + sin u > 0 for u > 0",
+                   printed_tex=r"\Phi_i = " + tex(printed_Phi()),
+                   computed_tex=r"\Phi_i = \frac{1}{L}\int_0^L \phi\,dx = " + tex(_one_fraction(derive_modes().Phi)))
 
 
 # literature: Blevins, Formulas for Natural Frequency and Mode Shape (1979), Table 8-1
@@ -215,7 +252,10 @@ def check_k_asymptotic(ctx):
             f"i={i}: {mpmath.nstr(rel, 3)}" for i, rel, _ in rows) +
         f"; gap / (2(−1)^(i+1) e^(−(2i−1)π/2)) at i = 10000: {mpmath.nstr(ratio_last, 30)}",
         "SymPy derives k_iL = (2i−1)π/2 + " + sp.sstr(series) + ", q = e^(−(2i−1)π/2), "
-        "s = (−1)^(i+1): the gap decays exponentially (1.6e−1 relative at i = 1, 3.9e−3 at i = 2)")
+        "s = (−1)^(i+1): the gap decays exponentially (1.6e−1 relative at i = 1, 3.9e−3 at i = 2)",
+        printed_tex=r"k_i \sim (2i - 1)\pi/2",
+        computed_tex=r"k_iL = \frac{(2i-1)\pi}{2}" + _signed(tex(series)) +
+        r" + O(q^5),\quad q = e^{-(2i-1)\pi/2},\; s = (-1)^{i+1}")
 
 
 def _asymptotic_rows(leading, s):
@@ -238,7 +278,10 @@ def _asymptotic_rows(leading, s):
        statement="With uniform ρ, EI and ω_i = k_i²(EI/ρ)^{1/2}, the model is Mθ̈ + Kθ = Ff with "
                  "M = [[1, Φᵀ], [Φ, I]], K = diag(0, ω_i²), F = (1, 0, …)ᵀ")
 def check_model_matrices(ctx):
+    from ..model import printed_model_matrices
+
     ok = all(derive_model_matrices(n)["matches_printed"] for n in (1, 2, 3, 4))
+    d2, p2 = derive_model_matrices(2), printed_model_matrices(2)
     return Outcome(
         _verdict(ok), "(2.20)–(2.21)", "Hessians of T and V for n = 1…4 modes, divided by ρL",
         "derived from (2.5), (2.6), (2.8) with w = Σφ_iq_i; zero difference for n = 1…4",
@@ -246,7 +289,13 @@ def check_model_matrices(ctx):
             claim="(2.20) Mθ̈ + Kθ = F f(t)", printed="M θ̈ + K θ = F f",
             computed="ρL (M θ̈ + K θ) = F f",
             why="the printed matrices are the equations divided by the beam mass ρL; the "
-                "factor is visible only later, in ρL b_n(s) = a_n(s) of (3.8)"),))
+                "factor is visible only later, in ρL b_n(s) = a_n(s) of (3.8)"),),
+        printed_tex=_matrices_tex(p2), computed_tex=_matrices_tex((d2["M"], d2["K"], d2["F"])) +
+        r"\quad (n = 2)")
+
+
+def _matrices_tex(mats) -> str:
+    return r",\; ".join(f"{name} = {tex(m)}" for name, m in zip("MKF", mats))
 
 
 @claim("ch2.eq2.3.modal", chapter=CH, source="§2.1, eqs. (2.2)–(2.3)",

@@ -193,6 +193,42 @@ def _lemma_trials(kind, sizes, trials, seed):
     return bad
 
 
+def _angle_tex(d, key: str) -> tuple[str, str]:
+    """(printed, derived) departure angle of Lemma 3.3–3.5 / Theorem 3.3 as LaTeX.
+
+    The derived forms are the theorem's even/odd results of
+    :func:`flexsym.leadlag.derive_departure_angles` with each lemma's labels
+    substituted (α, α* the zero phases and θ, θ* the pole phases in Lemmas 3.4–3.5;
+    θ the zero phase and α the pole phase in Lemma 3.3, as derived).
+    """
+    import sympy as sp
+
+    from ..mathrender import tex
+
+    St, Sa = sp.symbols("Sigma_theta Sigma_alpha", real=True)
+    th, al, ths, als = sp.symbols("theta alpha theta^* alpha^*", real=True)
+    even, odd = d.theorem["even"], d.theorem["odd"]
+    if key == "Theorem 3.3":
+        printed = (r"x^k = \pm\pi/2 + \sum_i(\theta_i^k - \alpha_i^k)")
+        derived = (r"x^k = " + tex(d.jw_axis) + r";\quad N_Z - N_P = 1:\; x^k = " + tex(even) +
+                   r",\quad N_Z - N_P = 0:\; x^k = " + tex(odd))
+        return printed, derived.replace(r"\Sigma_{\theta}", r"\Sigma\theta").replace(
+            r"\Sigma_{\alpha}", r"\Sigma\alpha")
+    pkey = {"Lemma 3.3": "Lemma 3.3 (theta = pole phase, alpha = zero phase)"}.get(key, key)
+    sub = {"Lemma 3.3": (even, {St: th, Sa: al}), "Lemma 3.4": (even, {St: al + als, Sa: th + ths}),
+           "Lemma 3.5": (odd, {St: al + als, Sa: th + ths})}[key]
+    printed, derived = "x^i = " + tex(d.printed[pkey]), "x^i = " + tex(sub[0].subs(sub[1]))
+    if key == "Lemma 3.3":  # the same formula; the labels differ
+        printed += r"\quad (\theta:\ \mathrm{pole\ phase},\ \alpha:\ \mathrm{zero\ phase})"
+        derived += r"\quad (\theta:\ \mathrm{zero\ phase},\ \alpha:\ \mathrm{pole\ phase})"
+    return printed, derived
+
+
+def _tex_fields(d, key: str) -> dict:
+    printed, derived = _angle_tex(d, key)
+    return {"printed_tex": printed, "computed_tex": derived}
+
+
 @claim("ch3.lemma3.3", chapter=CH, source="§3.3.2, Lemma 3.3 (statement lost in the OCR; "
                                           "proof fragment)",
        statement="For the collocated pattern 0 < Z_i < P_i < Z_{i+1}, a real lead makes the "
@@ -218,7 +254,8 @@ def check_lemma_3_3(ctx):
         findings=(Finding("Lemma 3.3, proof", "θ and α are the phases of the pole and the zero",
                           "θ = phase of the zero, α = phase of the pole",
                           "x^i = π/2 + arg(jP_i + Z) − arg(jP_i + P) (derived); only with θ the "
-                          "zero phase is 0 < θ − α < π/2 for a lead (as the proof then uses)"),))
+                          "zero phase is 0 < θ − α < π/2 for a lead (as the proof then uses)"),),
+        **_tex_fields(d, "Lemma 3.3"))
 
 
 def _lemma_counterexample(kind):
@@ -290,7 +327,8 @@ def check_lemma_3_4(ctx):
         findings=(Finding("Lemma 3.4 hypotheses", "0 < (Im P, Im Z) < Z_1, Re P > Re Z > 0",
                           "needs also Im Z ≤ Im P (e.g. equal imaginary parts, as in Example 3.5)",
                           f"counterexample above: departure angle {dep:.4f} rad at P_1 = 1.01 "
-                          "(cos > 0: the branch enters the RHP)"),))
+                          "(cos > 0: the branch enters the RHP)"),),
+        **_tex_fields(d, "Lemma 3.4"))
 
 
 @claim("ch3.lemma3.5", chapter=CH, source="§3.3.2, Lemma 3.5 and proof, (3.40)",
@@ -314,7 +352,8 @@ def check_lemma_3_5(ctx):
                     "derived (SymPy) from the angle condition; a lag's zero phase is the smaller"),
             Finding("Lemma 3.5 hypotheses", "0 < (Im P, Im Z) < P_1, Re Z > Re P > 0",
                     "needs also Im Z ≥ Im P",
-                    f"counterexample: departure {dep:.4f} rad at P_1 = 1")))
+                    f"counterexample: departure {dep:.4f} rad at P_1 = 1")),
+        **_tex_fields(d, "Lemma 3.5"))
 
 
 @claim("ch3.leadlag.lag_rigid_body", chapter=CH, source="§3.3.2, remark after Lemma 3.5",
@@ -375,7 +414,7 @@ def check_thm_departure(ctx):
         f"mpmath (40 digits, K = 1e-20) max |Δ| = {worst:.1e} rad; vs ±π/2 + S_k: {worst_formula:.1e}",
         "derived from the characteristic equation by implicit differentiation and from the "
         "angle condition; all derivation steps are zero differences",
-        details={"checks": d.checks})
+        details={"checks": d.checks}, **_tex_fields(d, "Theorem 3.3"))
 
 
 def _theorem_trials(trials, seed, weak_lead=False):

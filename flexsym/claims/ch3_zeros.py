@@ -74,10 +74,51 @@ def _numerator_claim(cid: str):
             "SymPy: P·det(λM + K) = C adj(λM + K) F expanded and compared with the printed form; "
             "wrong variants (1 + ΣK_i, K_n for K_{n+1}, α^{1−n}, …) are rejected",
             findings=tuple(Finding(claim=str(f["claim"]), printed=str(f["printed"]),
-                                   computed=str(f["computed"]), why=str(f["why"])) for f in mine))
+                                   computed=str(f["computed"]), why=str(f["why"])) for f in mine),
+            printed_tex=_PRINTED_TEX[cid], computed_tex=_derived_tex(cid))
 
     check.__name__ = check.__qualname__ = "check_" + cid.replace(".", "_")
     return check
+
+
+# the printed forms, typed from the text (they are what is printed); phi_i stands for φ_i(x_j)
+_PRINTED_TEX = {
+    "ch3.eq3.8": r"a_n(\lambda) = \prod_{i=1}^{n}(\lambda + \omega_i^2) - \lambda \sum_{i=1}^{n}"
+                 r"\Phi_i \phi_i(x_j) \prod_{j \neq i}(\lambda + \omega_j^2)",
+    "ch3.eq3.13": r"a_{n+1}(\lambda) = (\lambda + \omega_{n+1}^2)\, a_n(\lambda) - K_{n+1}\lambda"
+                  r"\prod_{i=1}^{n}(\lambda + \omega_i^2)",
+    "ch3.eq3.15": r"a_n = \alpha^{-n}\Psi(\alpha),\quad \Psi(\alpha) = \prod_{i}(1 + \alpha\omega_i^2)"
+                  r" - \sum_i K_i \prod_{j \neq i}(1 + \alpha\omega_j^2)",
+    "ch3.an_coefficients": r"[\lambda^n]\, a_n = 1 - \sum_i K_i,\quad [\lambda^0]\, a_n = "
+                           r"\prod_i \omega_i^2",
+}
+
+
+def _derived_tex(cid: str) -> str:
+    """The derived numerator (from C adj(λM + K) F, n = 2 or 3) in the form the claim concerns."""
+    import sympy as sp
+
+    from ..mathrender import tex
+    from ..numerator import derive_transfer_function, numerator_symbols
+
+    s2, s3 = numerator_symbols(2), numerator_symbols(3)
+    a2, a3 = derive_transfer_function(2).numerator, derive_transfer_function(3).numerator
+    note = r"\quad (\phi_i = \phi_i(x_j),\; K_i = \Phi_i\phi_i)"
+    if cid == "ch3.eq3.8":
+        return r"a_2(\lambda) = " + tex(sp.collect(sp.expand(a2), s2.lam, sp.factor)) + note
+    if cid == "ch3.eq3.13":
+        a2_in_3 = a2.subs(dict(zip(s2.omega + s2.Phi + s2.phi, s3.omega[:2] + s3.Phi[:2] +
+                                   s3.phi[:2])), simultaneous=True)
+        rest = sp.factor(sp.expand(a3 - (s3.lam + s3.omega[2] ** 2) * a2_in_3))
+        return r"a_3(\lambda) - (\lambda + \omega_3^2)\, a_2(\lambda) = " + tex(rest) + note
+    if cid == "ch3.eq3.15":
+        al = s2.alpha
+        psi = sp.expand(al ** 2 * a2.subs(s2.lam, 1 / al))
+        return r"\alpha^2 a_2(1/\alpha) = " + tex(sp.collect(psi, al, sp.factor)) + note
+    lead = sp.factor(sp.Poly(a3, s3.lam).LC())
+    const = sp.Poly(a3, s3.lam).TC()
+    return (r"[\lambda^3]\, a_3 = " + tex(lead) + r",\quad [\lambda^0]\, a_3 = " + tex(const)
+            + note)
 
 
 @functools.lru_cache(maxsize=None)
@@ -444,7 +485,15 @@ def check_exact_poles(ctx):
         "first five exact poles λ = " + ", ".join(f"{v:.8g}" for v in ex) + "; n-mode poles "
         "(certified) are upper bounds in |λ| and converge monotonically: " + "; ".join(rows),
         "the base is fixed in slope but free to translate with no mass: a sliding–free beam "
-        "(not free–free); SymPy also proves cos 2u cosh 2u − 1 = −2 D(u) D̃(u)")
+        "(not free–free); SymPy also proves cos 2u cosh 2u − 1 = −2 D(u) D̃(u)",
+        computed_tex=_exact_tex(d))
+
+
+def _exact_tex(d) -> str:
+    from ..mathrender import tex
+
+    return (r"P(s) = -\frac{N(\beta, x_j)}{2\,EI\,\beta^3 D(\beta L)},\quad \beta^4 = -\rho s^2/EI,"
+            r"\quad D = " + tex(d.denominator))
 
 
 @claim("ch3.exact.convergence", chapter=CH, source="extension of §3.1 (Figs. 3.7–3.10)",

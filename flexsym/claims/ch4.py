@@ -317,7 +317,20 @@ def check_theorem_4_2(ctx):
         findings=(Finding("(4.6), (4.9)–(4.11) for complex λ_i", "Ψ_i^t, C Ψ_i^t Ψ_i C^t, q_i^t",
                           "Ψ_i^H, C Ψ̄_i^t Ψ_i C^t, q_i^H",
                           f"complex eigenvalues (Table 4.1 has pairs) need Hermitian transposes; "
-                          f"the printed transposes give a complex 'J*' off by up to {complex_err:.3g}"),))
+                          f"the printed transposes give a complex 'J*' off by up to {complex_err:.3g}"),),
+        printed_tex=r"u_i^* = [C \Psi_i^t \Psi_i C^t]^{-1} C \Psi_i^t q_i,\quad J^* = n - \sum_{i=1}^n "
+                    r"q_i^t \Psi_i C^t [C \Psi_i^t \Psi_i C^t]^{-1} C \Psi_i^t q_i",
+        computed_tex=_gradient_tex(d))
+
+
+def _gradient_tex(d) -> str:
+    """SymPy's matrix-calculus gradient of (4.9) (G = Ψ_i C^t), the stationarity condition."""
+    from ..mathrender import tex
+
+    if d["matrix_gradient"] is None:
+        return ""
+    return (r"\frac{\partial J_i}{\partial u} = " + tex(d["matrix_gradient"]) +
+            r" = 0,\quad G = \Psi_i C^t")
 
 
 @claim("ch4.eq4.13", chapter=CH, source="§4.1.3 step 5, eq. (4.13)",
