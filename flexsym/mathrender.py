@@ -4,8 +4,10 @@ The HTML report must be readable offline and without scripts, so equations are
 typeset here, once, into SVG images (glyphs as paths, no fonts needed at view
 time) and embedded as data URIs.  mathtext understands a large subset of TeX
 but no environments; matrices written as ``\\begin{bmatrix} … \\end{bmatrix}``
-(or SymPy's ``\\left[\\begin{matrix} … \\end{matrix}\\right]``) are laid out as
-a CSS grid of typeset entries between brackets instead (no nested tables).
+(or SymPy's ``\\left[\\begin{matrix} … \\end{matrix}\\right]``), and the
+``aligned``, ``gathered``, ``array`` and ``cases`` environments of the printed
+equations, are laid out as a CSS grid of typeset cells instead (between
+brackets for a matrix, after a brace for cases; no nested tables).
 
 :func:`display_form` rewrites derivatives of undefined functions in the compact
 subscript notation of [Thesis]_ (``w_xx(t, L)`` rather than
@@ -79,7 +81,12 @@ def display_form(expr: sp.Basic) -> sp.Basic:
 
 _MATRIX = re.compile(
     r"\\left\[\s*\\begin\{matrix\}(?P<a>.*?)\\end\{matrix\}\s*\\right\]"
-    r"|\\begin\{bmatrix\}(?P<b>.*?)\\end\{bmatrix\}", re.S)
+    r"|\\begin\{(?P<env>bmatrix|pmatrix|matrix|aligned|gathered|array|cases)\}(?:\{[^}]*\})?"
+    r"(?P<b>.*?)\\end\{(?P=env)\}", re.S)
+# how each environment is drawn: brackets for matrices, none for aligned/gathered/array,
+# a brace for cases
+_STYLE = {"bmatrix": "matrix", "pmatrix": "matrix", "matrix": "matrix", "aligned": "aligned",
+          "gathered": "aligned", "array": "aligned", "cases": "cases"}
 
 
 def tex(obj, *, compact: bool = True) -> str:
@@ -121,7 +128,7 @@ def tex_error(s: str) -> str | None:
     from matplotlib.font_manager import FontProperties
 
     for piece in _pieces(s):
-        if isinstance(piece, list):
+        if isinstance(piece, _Grid):
             cells = [c for row in piece for c in row]
         else:
             cells = [piece]
@@ -135,14 +142,23 @@ def tex_error(s: str) -> str | None:
     return None
 
 
+class _Grid(list):
+    """Rows of cell strings of an environment, with the style it is drawn in."""
+
+    style = "matrix"
+
+
 def _pieces(s: str) -> list:
-    """Split ``s`` into math strings and matrices (lists of rows of cell strings)."""
+    """Split ``s`` into math strings and grids (:class:`_Grid`: rows of cell strings)."""
+    s = s.replace("$", " ")  # stray inline-math delimiters of OCR'd text
     out, pos = [], 0
     for m in _MATRIX.finditer(s):
         out.append(s[pos:m.start()])
         body = m.group("a") if m.group("a") is not None else m.group("b")
-        out.append([[c.strip() for c in row.split("&")]
-                    for row in re.split(r"\\\\", body) if row.strip()])
+        grid = _Grid([c.strip() for c in row.split("&")]
+                     for row in re.split(r"\\\\", body) if row.strip())
+        grid.style = _STYLE.get(m.group("env") or "matrix", "matrix")
+        out.append(grid)
         pos = m.end()
     out.append(s[pos:])
     return out
@@ -189,12 +205,12 @@ def html_math(s: str) -> str:
         return f"<code class='tex-fallback'>{html.escape(s)}</code>"
     parts = []
     for piece in _pieces(s):
-        if isinstance(piece, list):
+        if isinstance(piece, _Grid):
             ncol = max(len(row) for row in piece)
             cells = "".join(f"<span>{_img(c) if c else ''}</span>"
                             for row in piece for c in row + [""] * (ncol - len(row)))
-            parts.append(f"<span class='matrix'><span class='grid' style='grid-template-columns:"
-                         f"repeat({ncol},auto)'>{cells}</span></span>")
+            parts.append(f"<span class='{piece.style}'><span class='grid' style="
+                         f"'grid-template-columns:repeat({ncol},auto)'>{cells}</span></span>")
         elif piece.strip():
             parts.append(_img(piece.strip()))
     return "<span class='math'>" + "".join(parts) + "</span>"

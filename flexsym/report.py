@@ -150,8 +150,15 @@ code{font-size:12px}
 .matrix::before,.matrix::after{content:"";position:absolute;top:0;bottom:0;width:5px;
   border:1.5px solid #222}
 .matrix::before{left:0;border-right:none}.matrix::after{right:0;border-left:none}
-.matrix .grid{display:inline-grid;align-items:center;justify-items:center}
-.matrix .grid>span{padding:1px 5px}
+.matrix .grid,.aligned .grid,.cases .grid{display:inline-grid;align-items:center;
+  justify-items:center}
+.grid>span{padding:1px 5px}
+.aligned,.cases{display:inline-block;vertical-align:middle;margin:0 3px}
+.aligned .grid>span:nth-child(odd){justify-self:end}
+.aligned .grid>span:nth-child(even){justify-self:start}
+.cases{border-left:2px solid #222;border-radius:8px 0 0 8px;padding-left:6px}
+.cases .grid>span{justify-self:start}
+.printed-eqs{margin-top:4px}.printed-eqs .tag{color:#666;font-size:11px;margin-right:4px}
 """
 
 
@@ -171,6 +178,16 @@ def _cell(text: str, tex: str) -> str:
     return html.escape(text) + html_math(tex)
 
 
+def _printed_equations(claim) -> str:
+    """The equations the claim cites, typeset as printed in the text (empty without the text)."""
+    from .thesis import cited_equations, numbered_equations
+
+    eqs = numbered_equations()
+    rows = [f"<div class='printed-eqs'><span class='tag'>({n})</span>{html_math(eqs[n])}</div>"
+            for n in cited_equations(claim.source + " " + claim.statement) if n in eqs]
+    return "".join(rows)
+
+
 def write_html(results: Sequence[ClaimResult], out_dir: Path, artifacts: Sequence[str] = ()) -> Path:
     """Write ``out_dir/report.html``: counts, the verdict table, errata and embedded figures."""
     out_dir = Path(out_dir)
@@ -186,7 +203,8 @@ def write_html(results: Sequence[ClaimResult], out_dir: Path, artifacts: Sequenc
         o = r.outcome
         ledger.append(
             f'<tr id="{e(r.claim.id)}" class="{_vclass(o.verdict.value)}"><td><code>{e(r.claim.id)}'
-            f"</code></td><td>{e(r.claim.source)}</td><td>{e(r.claim.statement)}</td>"
+            f"</code></td><td>{e(r.claim.source)}</td><td>{e(r.claim.statement)}"
+            f"{_printed_equations(r.claim)}</td>"
             f"<td>{e(o.verdict.value)}</td><td>{_cell(o.printed, o.printed_tex)}</td>"
             f"<td>{_cell(o.computed, o.computed_tex)}</td>"
             f"<td>{e(o.reason)}</td><td><code>{e(r.claim.check)}</code></td></tr>")

@@ -10,6 +10,7 @@ import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from flexsym import thesis
 from flexsym.mathrender import MathError, display_form, html_math, tex, tex_error, tex_to_svg
 
 t, x, L = sp.symbols("t x L")
@@ -38,7 +39,7 @@ def test_svg_is_valid_deterministic_and_sized():
 
 
 def test_untypesettable_tex_is_reported_and_falls_back_visibly():
-    bad = r"\begin{cases} a \end{cases}"
+    bad = r"\begin{tikzpicture} a \end{tikzpicture}"
     assert tex_error(bad) is not None
     with pytest.raises(MathError, match="cannot typeset"):
         tex_to_svg(bad)
@@ -92,3 +93,23 @@ def test_sympy_output_stays_within_mathtext(expr):
     """Whatever the claims derive, the printer's LaTeX is typeset (no fallback in the report)."""
     s = tex(expr)
     assert tex_error(s) is None, s
+
+
+def test_environments_of_the_printed_equations_become_grids():
+    h = html_math(r"\begin{aligned} \dot x &= A x + B u \\ y &= C x \end{aligned}")
+    assert "class='aligned'" in h and "repeat(2,auto)" in h and h.count("<img class='eq'") == 4
+    h = html_math(r"f = \begin{cases} 1 & x > 0 \\ 0 & x \leq 0 \end{cases}")
+    assert "class='cases'" in h and "tex-fallback" not in h
+
+
+@pytest.mark.skipif(not thesis.available(), reason="the dissertation text is not beside the checkout")
+def test_every_numbered_equation_of_the_text_is_typeset():
+    eqs = thesis.numbered_equations()
+    assert len(eqs) >= 90 and {"2.18", "3.24", "4.11"} <= set(eqs)
+    assert {n: tex_error(s) for n, s in eqs.items() if tex_error(s)} == {}
+
+
+def test_cited_equation_ranges_are_expanded():
+    assert thesis.cited_equations("§2.1.1, eqs. (2.5)–(2.8), (3.8) and (3.8)") == [
+        "2.5", "2.6", "2.7", "2.8", "3.8"]
+    assert thesis.cited_equations("Table 3.1, §3.2") == []

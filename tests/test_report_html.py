@@ -8,6 +8,7 @@ import subprocess
 
 import pytest
 
+from flexsym import thesis
 from flexsym.cli import main
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
@@ -27,6 +28,8 @@ def test_html_is_self_contained(report):
     assert "<table id=\"verdicts\">" in page and "Errata" in page
     assert "<table id=\"prose\">" in page  # the text's numerical statements and their claims
     assert "tex-fallback" not in page and page.count("<img class='eq'") >= 10
+    if thesis.available():  # the equations each claim cites, as printed, beside it
+        assert page.count("class='printed-eqs'") >= 10
     assert not re.search(r"""(src|href)=['"]https?://""", page)  # nothing fetched at view time
     n_figs = sum(len(c["figures"]) for c in json.loads((report / "claims.json").read_text())["claims"])
     assert page.count("data:image/png;base64,") == n_figs

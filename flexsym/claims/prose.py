@@ -26,10 +26,10 @@ from __future__ import annotations
 import functools
 import re
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
+from ..thesis import THESIS  # the dissertation's text, if beside the project
 from . import Finding, Outcome, Verdict, claim
 
 __all__ = [
@@ -42,9 +42,6 @@ __all__ = [
     "scan",
     "prose_range",
 ]
-
-THESIS = Path(__file__).resolve().parents[3] / "shared" / "seeds" / "000_42def49a44f32580.txt"
-"""The dissertation's text, if present next to the project (``../shared/seeds``)."""
 
 
 # ---------------------------------------------------------------------------

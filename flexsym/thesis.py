@@ -1,0 +1,66 @@
+"""The dissertation's text, where a checkout has it: numbered display equations by number.
+
+The OCR'd text of [Thesis]_ is Markdown with LaTeX; a display equation is a
+``$$ … $$`` block ending in ``\\quad (3.24)`` or carrying ``\\tag{2.42}``.  The
+report shows, beside each claim, the equations its ``source`` cites, exactly
+as printed (OCR errors included: they are what the reader of the thesis sees).
+
+References
+----------
+.. [Thesis] ``shared/seeds/000_42def49a44f32580.txt``.
+"""
+from __future__ import annotations
+
+import functools
+import re
+from pathlib import Path
+
+__all__ = ["THESIS", "available", "numbered_equations", "cited_equations"]
+
+THESIS = Path(__file__).resolve().parents[2] / "shared" / "seeds" / "000_42def49a44f32580.txt"
+"""Where a source checkout keeps the text (``../shared/seeds`` beside the project)."""
+
+_BLOCK = re.compile(r"\$\$(.*?)\$\$", re.S)
+_NUMBER = re.compile(r"\\quad\s*\((\d+\.\d+)\)\s*$|\\tag\{(\d+\.\d+)\}")
+_CITE = re.compile(r"\((\d+)\.(\d+)\)(?:\s*[–-]\s*\((\d+)\.(\d+)\))?")
+
+
+def available() -> bool:
+    """Whether the dissertation's text is present."""
+    return THESIS.is_file()
+
+
+@functools.lru_cache(maxsize=None)
+def numbered_equations() -> dict[str, str]:
+    """``{"3.24": TeX, …}``: every numbered display equation of the text, number removed.
+
+    Empty when the text is not available.  A number printed twice keeps its
+    first equation.
+    """
+    if not available():
+        return {}
+    out: dict[str, str] = {}
+    for block in _BLOCK.findall(THESIS.read_text(encoding="utf-8")):
+        m = _NUMBER.search(block.strip())
+        if m:
+            out.setdefault(m.group(1) or m.group(2), _NUMBER.sub("", block.strip()).strip())
+    return out
+
+
+def cited_equations(text: str) -> list[str]:
+    """Equation numbers cited in ``text``, ranges expanded, in order: "(2.10)–(2.12)" → 2.10, 2.11, 2.12.
+
+    Examples
+    --------
+    >>> cited_equations("§2.1.1, eqs. (2.16)–(2.18) and (3.8)")
+    ['2.16', '2.17', '2.18', '3.8']
+    """
+    out: list[str] = []
+    for m in _CITE.finditer(text):
+        ch, first = int(m.group(1)), int(m.group(2))
+        last = int(m.group(4)) if m.group(3) and int(m.group(3)) == ch else first
+        for k in range(first, max(first, last) + 1):
+            key = f"{ch}.{k}"
+            if key not in out:
+                out.append(key)
+    return out
