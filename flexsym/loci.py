@@ -399,6 +399,37 @@ def find_events(loci: Loci) -> list[Event]:
     return sorted(ev, key=lambda e: (e.xf, EVENT_KINDS.index(e.kind)))
 
 
+def _first_failure(xs: np.ndarray, flagged: np.ndarray, failed: Callable[[float], bool | None],
+                   what: str, floor: float) -> tuple[float, float, bool]:
+    """Certified bracket [a, b] of the first x where a property of the zeros fails.
+
+    ``flagged`` are the grid indices where the float64 scan saw it fail;
+    ``failed(x)`` decides it with certified zero sets (None: not decidable at
+    x, e.g. Σ K_i = 1 to rounding — the midpoint is nudged).  Bisection stops
+    at relative width 1e-12; the flag says whether it got there.
+    """
+    k = int(flagged[0])
+    a = float(xs[k - 1]) if k > 0 else floor
+    b = float(xs[k])
+    if failed(a) is not False or failed(b) is not True:
+        raise CertificationError(f"{what} scan and certified zero sets disagree")
+    while b - a > _REL * b:
+        mid = 0.5 * (a + b)
+        verdict = failed(mid)
+        for j in (1, -1, 2, -2):  # nudge off a point where the certificate is undecidable
+            if verdict is not None:
+                break
+            mid = 0.5 * (a + b) + j * 0.1 * (b - a)
+            verdict = failed(mid)
+        if verdict is None:
+            break
+        if verdict:
+            b = mid
+        else:
+            a = mid
+    return a, b, b - a <= _REL * b
+
+
 def nmp_onset(beam: Beam, n: int, grid: int = 3001) -> Event | None:
     """First x at which a non-minimum-phase zero appears (None if never on [0, L]).
 
@@ -427,8 +458,6 @@ def nmp_onset(beam: Beam, n: int, grid: int = 3001) -> Event | None:
     idx = np.nonzero(off)[0]
     if idx.size == 0:
         return None
-    k = int(idx[0])
-    a, b = float(xs[k - 1]), float(xs[k])
 
     def certified_nmp(x):
         try:
@@ -436,26 +465,10 @@ def nmp_onset(beam: Beam, n: int, grid: int = 3001) -> Event | None:
         except CertificationError:  # 1 − Σ K_i = 0 to rounding (a zero at ∞): not decidable
             return None
 
-    if certified_nmp(a) is not False or certified_nmp(b) is not True:
-        raise CertificationError("NMP onset scan and certified zero sets disagree")
-    while b - a > _REL * b:
-        mid = 0.5 * (a + b)
-        verdict = certified_nmp(mid)
-        for k in (1, -1, 2, -2):  # nudge off a point where Σ K_i = 1 to rounding
-            if verdict is not None:
-                break
-            mid = 0.5 * (a + b) + k * 0.1 * (b - a)
-            verdict = certified_nmp(mid)
-        if verdict is None:
-            break
-        if verdict:
-            b = mid
-        else:
-            a = mid
+    a, b, certified = _first_failure(xs, idx, certified_nmp, "NMP onset", 0.0)
     x = 0.5 * (a + b)
     s_a, s_b = gain_sum(beam, n, a) - 1, gain_sum(beam, n, b) - 1
     how = "a zero through ∞ (Σ K_i = 1)" if s_a < 0 <= s_b else "a collision of two jω-axis zeros"
-    certified = b - a <= _REL * b  # n_nmp certified 0 at a and > 0 at b
     return Event("first NMP", _fmt(x), f"first right-half-plane zero, by {how}; certified bracket "
                  f"[{a:.15g}, {b:.15g}]", certified)
 
@@ -507,15 +520,5 @@ def interlacing_range(beam: Beam, n: int, grid: int = 3001) -> float:
             return False
         return bool(ok_rows(zs.lam[None, :])[0])
 
-    k = int(bad[0])
-    a = float(xs[k - 1]) if k > 0 else 1e-9 * beam.length
-    b = float(xs[k])
-    if not holds(a) or holds(b):
-        raise CertificationError("interlacing scan and certified zero sets disagree")
-    while b - a > _REL * b:
-        mid = 0.5 * (a + b)
-        if holds(mid):
-            a = mid
-        else:
-            b = mid
+    a, b, _ = _first_failure(xs, bad, lambda x: not holds(x), "interlacing", 1e-9 * beam.length)
     return 0.5 * (a + b)

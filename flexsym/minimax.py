@@ -48,6 +48,7 @@ from .polynomials import (
 __all__ = [
     "Weights",
     "AssumptionError",
+    "stable_params_from_poly",
     "check_assumptions",
     "flexible_weights",
     "double_integrator_weights",
@@ -281,8 +282,15 @@ def stable_poly(params, n_real: int, form: str = "remark2") -> np.ndarray:
     return out
 
 
-def _stable_params_from_poly(chi, form: str = "remark2") -> tuple[np.ndarray, int]:
-    """Inverse of :func:`stable_poly` (one real root per real root)."""
+def stable_params_from_poly(chi, form: str = "remark2") -> tuple[np.ndarray, int]:
+    """Parameters ``(params, n_real)`` with ``stable_poly(params, n_real, form) == chi``.
+
+    The inverse of :func:`stable_poly`, used to start a search from a known
+    Hurwitz χ.  ``form="remark2"`` maps each real root to one parameter and
+    each complex pair to (g, h); ``form="quadratic"`` keeps one real root
+    (odd degree) and pairs the others into real quadratics.  Raises
+    ``ValueError`` if ``chi`` has a root with Re ≥ 0.
+    """
     r = np.roots(chi)
     if np.any(r.real >= 0):
         raise ValueError("polynomial is not Hurwitz")
@@ -585,7 +593,7 @@ def minimax_track(num, den, weights_path, start: MinimaxResult, *, form: str = "
     starts the parametrization search from the previous solution.  Raises
     RuntimeError when a step fails to converge to a stable equalizer.
     """
-    x, nr = _stable_params_from_poly(start.chi, form)
+    x, nr = stable_params_from_poly(start.chi, form)
     x = np.concatenate([x, [start.lam]])
     res = start
     for k, w in enumerate(weights_path[1:], 1):

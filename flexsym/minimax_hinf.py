@@ -48,7 +48,7 @@ import numpy as np
 from .minimax import (
     MinimaxResult,
     Weights,
-    _stable_params_from_poly,
+    stable_params_from_poly,
     minimax_parametrized,
 )
 from .polynomials import as_poly, cancel_common_roots, polymul, split_by_axis
@@ -336,7 +336,7 @@ def equalizer_shift_track(num, den, weights: Weights, start: MinimaxResult, eps_
     eps_sorted = sorted(float(e) for e in eps_values)
     if not eps_sorted or eps_sorted[0] <= 0:
         raise ValueError("eps_values must be positive")
-    x, nr = _stable_params_from_poly(start.chi, "quadratic")
+    x, nr = stable_params_from_poly(start.chi, "quadratic")
     x = np.concatenate([x, [start.lam]])
     lo, hi = eps_sorted[0] / 10.0, eps_sorted[-1]
     k = max(2, int(np.ceil(np.log10(hi / lo) * steps_per_decade)) + 1)

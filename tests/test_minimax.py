@@ -6,7 +6,7 @@ import json
 
 import numpy as np
 import pytest
-from hypothesis import given, reject, settings, strategies as st
+from hypothesis import assume, given, reject, settings, strategies as st
 
 from flexsym.minimax import (AssumptionError, Weights, check_assumptions, double_integrator_weights,
                              flexible_weights, lambda0, minimax_design, minimax_direct,
@@ -78,3 +78,25 @@ def test_cli_json():
     with pytest.raises(ValueError):
         a = ap.parse_args("minimax --num 1 --tau1 1 --tau2 1".split())
         a.func(a)
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.integers(0, 3), st.integers(0, 3), st.sampled_from(["remark2", "quadratic"]),
+       st.randoms(use_true_random=False))
+def test_stable_params_round_trip(n_real, n_pairs, form, rnd):
+    """stable_params_from_poly inverts stable_poly: the same Hurwitz polynomial comes back."""
+    from flexsym.minimax import stable_params_from_poly, stable_poly
+
+    assume(n_real + n_pairs > 0)
+    assume(form == "remark2" or n_real <= 1)  # the quadratic form keeps at most one lone real root
+    # well separated roots, so np.roots resolves them to ~1e-10
+    params = [0.5 + k + 0.3 * rnd.random() for k in range(n_real)]
+    params += [0.7 + 0.8 * k + 0.2 * rnd.random() for k in range(n_pairs)]
+    params += [1.0 + 1.5 * k + 0.3 * rnd.random() for k in range(n_pairs)]
+    chi = stable_poly(params, n_real, form)
+    x, nr = stable_params_from_poly(chi, form)
+    back = stable_poly(x, nr, form)
+    assert len(back) == len(chi)
+    np.testing.assert_allclose(back, chi, rtol=1e-8, atol=1e-8 * np.abs(chi).max())
+    with pytest.raises(ValueError, match="not Hurwitz"):
+        stable_params_from_poly(np.polymul(chi, [1.0, -1.0]), form)
