@@ -144,7 +144,7 @@ th{background:#f0f0f0}
 .v-error{background:#f3c0c0}
 figure img{max-width:560px;margin:6px;border:1px solid #ddd}
 code{font-size:12px}
-.math{display:block;max-width:100%;overflow-x:auto;margin-top:4px}
+.math{display:block;max-width:46vw;overflow-x:auto;margin-top:4px}
 .math img.eq{vertical-align:middle}
 .matrix{display:inline-block;position:relative;padding:0 5px;margin:0 3px;vertical-align:middle}
 .matrix::before,.matrix::after{content:"";position:absolute;top:0;bottom:0;width:5px;

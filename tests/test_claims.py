@@ -108,10 +108,11 @@ def test_duplicate_ids_rejected():
         reg.claim(existing.id, chapter="x", source="x", statement="x")(lambda ctx: None)
 
 
-# one claim per claim module, including seeded random searches and a figure
+# one claim per claim module, including seeded random searches, a figure and two groups of
+# claims that share a per-process cache (run by one worker when parallel)
 DETERMINISM_SUBSET = ("ch2.k_values", "ch2.eq2.17", "ch2.thm2.2", "ch3.ex3.1.x0.55",
                       "ch3.lemma3.3", "ch3.lemma3.2", "ch3.table3.1.direct", "ch4.eq4.13",
-                      "ch4.table4.1")
+                      "ch4.table4.1", "ch2.thm2.3", "ch4.thm4.1", "ch4.example4.2.optimum")
 
 
 def test_deterministic_output(tmp_path):
@@ -140,3 +141,14 @@ def test_claim_selection_errors_are_clear():
     with pytest.raises(ValueError, match="unknown claim ids 'nope', 'nada'"):
         reg.select(claim_id=["ch2.k_values", "nope", "nada"])
     assert [c.id for c in reg.select(claim_id=["ch2.k_values", "ch2.k_values"])] == ["ch2.k_values"]
+
+
+def test_grouped_claims_form_one_task_in_first_position():
+    def mk(cid, group=None):
+        return reg.Claim(id=cid, chapter="T", source="-", statement="-", func=lambda ctx: None,
+                         group=group)
+
+    claims = [mk("a"), mk("b", "g"), mk("c"), mk("d", "g"), mk("e", "h")]
+    assert reg._tasks(claims) == [["a"], ["b", "d"], ["c"], ["e"]]
+    groups = [t for t in reg._tasks(list(reg.load_all().values())) if len(t) > 1]
+    assert ["ch3.eq3.8", "ch3.eq3.13", "ch3.eq3.15", "ch3.an_coefficients"] in groups

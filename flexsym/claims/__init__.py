@@ -90,6 +90,8 @@ class Claim:
     source: str
     statement: str
     func: Callable[["ClaimContext"], Outcome]
+    group: str | None = None
+    """Claims of one group share a per-process cache: a parallel run gives them one worker."""
 
     @property
     def check(self) -> str:
@@ -151,8 +153,12 @@ class ClaimResult:
 _REGISTRY: dict[str, Claim] = {}
 
 
-def claim(id: str, *, chapter: str, source: str, statement: str):
+def claim(id: str, *, chapter: str, source: str, statement: str, group: str | None = None):
     """Decorator registering a check function under ``id``.
+
+    ``group`` names a per-process cache the check shares with other claims
+    (e.g. a costly symbolic derivation); with ``jobs > 1`` the claims of one
+    group run one after the other in the same worker, so it is computed once.
 
     Examples
     --------
@@ -167,7 +173,8 @@ def claim(id: str, *, chapter: str, source: str, statement: str):
     def deco(func: Callable[[ClaimContext], Outcome]):
         if id in _REGISTRY and _REGISTRY[id].func is not func:
             raise ValueError(f"claim id {id!r} registered twice")
-        _REGISTRY[id] = Claim(id=id, chapter=chapter, source=source, statement=statement, func=func)
+        _REGISTRY[id] = Claim(id=id, chapter=chapter, source=source, statement=statement,
+                              func=func, group=group)
         return func
 
     return deco
@@ -220,11 +227,29 @@ def _run_one(c: Claim, ctx: ClaimContext) -> ClaimResult:
     return ClaimResult(c, out, time.perf_counter() - t0)
 
 
-def _run_by_id(claim_id: str, figure_dir):
-    """Worker of the parallel run: load the registry, run one claim, return picklable parts."""
+def _run_by_ids(claim_ids: list[str], figure_dir):
+    """Worker of the parallel run: load the registry, run the claims, return picklable parts."""
     load_all()
-    res = _run_one(_REGISTRY[claim_id], ClaimContext(figure_dir=figure_dir))
-    return claim_id, res.outcome, res.seconds
+    out = []
+    for cid in claim_ids:
+        res = _run_one(_REGISTRY[cid], ClaimContext(figure_dir=figure_dir))
+        out.append((cid, res.outcome, res.seconds))
+    return out
+
+
+def _tasks(claims: list[Claim]) -> list[list[str]]:
+    """One task per claim, except that the claims of a group form one task (at its first)."""
+    tasks: list[list[str]] = []
+    where: dict[str, list[str]] = {}
+    for c in claims:
+        if c.group is None:
+            tasks.append([c.id])
+        elif c.group in where:
+            where[c.group].append(c.id)
+        else:
+            where[c.group] = [c.id]
+            tasks.append(where[c.group])
+    return tasks
 
 
 def run_claims(claims: Iterable[Claim], ctx: ClaimContext | None = None,
@@ -253,17 +278,19 @@ def run_claims(claims: Iterable[Claim], ctx: ClaimContext | None = None,
         by_id = {c.id: c for c in claims}
         done: dict[str, ClaimResult] = {}
         mp = multiprocessing.get_context("spawn")
+        tasks = _tasks(claims)
         with cf.ProcessPoolExecutor(max_workers=jobs, mp_context=mp) as pool:
-            futs = [pool.submit(_run_by_id, c.id, ctx.figure_dir) for c in claims]
-            for k, fut in enumerate(cf.as_completed(futs)):
+            futs = {pool.submit(_run_by_ids, ids, ctx.figure_dir): ids for ids in tasks}
+            for fut in cf.as_completed(futs):
                 try:
-                    cid, outcome, secs = fut.result()
+                    parts = fut.result()
                 except Exception as exc:  # a worker that died is reported, never aborts
-                    cid = claims[futs.index(fut)].id
-                    outcome, secs = Outcome(Verdict.ERROR, "", "", f"worker failed: {exc}"), 0.0
-                done[cid] = ClaimResult(by_id[cid], outcome, secs)
-                if progress is not None:
-                    progress(k + 1, len(claims), by_id[cid])
+                    parts = [(cid, Outcome(Verdict.ERROR, "", "", f"worker failed: {exc}"), 0.0)
+                             for cid in futs[fut]]
+                for cid, outcome, secs in parts:
+                    done[cid] = ClaimResult(by_id[cid], outcome, secs)
+                    if progress is not None:
+                        progress(len(done), len(claims), by_id[cid])
         results = [done[c.id] for c in claims]
     if progress is not None and claims:
         progress(len(claims), len(claims), claims[-1])

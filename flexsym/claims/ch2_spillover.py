@@ -107,7 +107,7 @@ def _par(p):
 
 @claim("ch2.spillover.eq2.32", chapter=CH, source="§2.4.1, eqs. (2.27)–(2.32)",
        statement="With u = −K_n x̂_n (2.29), the observer (2.30) and e_n = x̂_n − x_n (2.31), the "
-                 "closed loop including the residual modes is (2.32)")
+                 "closed loop including the residual modes is (2.32)", group="spillover designs sample")
 def check_augmented(ctx):
     d = derive_augmented_system()
     sym_ok = all(d["checks"].values())
@@ -147,7 +147,7 @@ def check_augmented(ctx):
 
 @claim("ch2.thm2.1", chapter=CH, source="§2.4.1, Theorem 2.1, (2.33)–(2.38)",
        statement="With A₁ᵗP + PA₁ = −Q, (2.32) is asymptotically stable if and only if Q − 2PA₂ "
-                 "is positive semi-definite")
+                 "is positive semi-definite", group="spillover designs sample")
 def check_theorem_2_1(ctx):
     rows = _sample()
     n_cert, n_unsound, frac, unsound = _stats(rows, "lyap")
@@ -189,7 +189,7 @@ def check_theorem_2_1(ctx):
 
 @claim("ch2.thm2.2", chapter=CH, source="§2.4.1, Theorem 2.2, (2.39)–(2.44)",
        statement="‖L_nC_r‖_F ≤ 1/(2‖P‖_F) with A₁ᵗP + PA₁ = −I is sufficient for (2.32) to be "
-                 "asymptotically stable")
+                 "asymptotically stable", group="spillover designs sample")
 def check_theorem_2_2(ctx):
     rows = _sample()
     n_cert, n_unsound, frac, _ = _stats(rows, "t22")
@@ -224,7 +224,7 @@ def check_theorem_2_2(ctx):
 
 @claim("ch2.thm2.3", chapter=CH, source="§2.4.2, Theorem 2.3, (2.45), (2.47)",
        statement="‖C_n‖_F ‖(I + P_nC_n)⁻¹‖_F < 1/‖P_r‖_F for all ω is sufficient for the loop of "
-                 "Fig. 2.2 to be stable")
+                 "Fig. 2.2 to be stable", group="spillover designs sample")
 def check_theorem_2_3(ctx):
     rows = _sample()
     n_cert, n_unsound, frac, _ = _stats(rows, "sg245")
@@ -250,7 +250,7 @@ def check_theorem_2_3(ctx):
 
 @claim("ch2.thm2.3.eq2.46", chapter=CH, source="§2.4.2, Theorem 2.3, (2.46)",
        statement="If ‖P_nC_n‖₂ ≪ 1 at high frequencies, ‖C_n‖_F < 1/‖P_r‖_F is a sufficient "
-                 "condition for stability")
+                 "condition for stability", group="spillover designs sample")
 def check_eq_2_46(ctx):
     rows = _sample()
     n_cert, n_unsound, frac, unsound = _stats(rows, "sg246")

@@ -58,7 +58,7 @@ _NUM_IDS = {
 def _numerator_claim(cid: str):
     source, statement, keys = _NUM_IDS[cid]
 
-    @claim(cid, chapter=CH, source=source, statement=statement)
+    @claim(cid, chapter=CH, source=source, statement=statement, group="numerator identities")
     def check(ctx):
         from ..numerator import derive_transfer_function, findings
 
@@ -193,7 +193,7 @@ def _pole_zero_figure(ctx, n, x, name, title):
 
 
 @claim("ch3.thm3.1.part1", chapter=CH, source="§3.1.1, Theorem 3.1 part 1 and its proof",
-       statement="The zero loci is a continuous function of x_j")
+       statement="The zero loci is a continuous function of x_j", group="loci n = 5")
 def check_continuity(ctx):
     L = _loci5()
     a = 1.0 / L.lam  # branches in α = 1/λ (3.15)
@@ -343,7 +343,7 @@ def check_sumK_attainable(ctx):
 
 @claim("ch3.nmp_trend", chapter=CH, source="§3.1.1, text after Theorem 3.1",
        statement="The larger the number n of elastic modes, the smaller the value of x for which "
-                 "non-minimum-phase zeros appear")
+                 "non-minimum-phase zeros appear", group="NMP onsets n = 1…50")
 def check_nmp_trend(ctx):
     rows = _onsets()
     xs = np.array([r[1] for r in rows])
@@ -398,7 +398,7 @@ def _kinds_text(zs) -> str:
 
 @claim("ch3.ex3.1.x0.3", chapter=CH, source="Example 3.1, Fig. 3.8",
        statement="n = 5, x_j = 0.3 ft: the last zero is still on the imaginary axis but has moved "
-                 "across the highest pole")
+                 "across the highest pole", group="loci n = 5")
 def check_ex31_03(ctx):
     zs, ps = zeros(BEAM, 5, 0.3), poles(BEAM, 5)
     top = max(zs.zeros, key=lambda z: abs(z.mid))
@@ -524,7 +524,7 @@ def check_exact_convergence(ctx):
 
 @claim("ch3.exact.nmp", chapter=CH, source="§3.1.1, text after Theorem 3.1 (what it means for the PDE)",
        statement="'The larger n, the smaller the x at which NMP zeros appear': for the beam itself "
-                 "(the PDE) NMP zeros exist for every sensor position x_j > 0")
+                 "(the PDE) NMP zeros exist for every sensor position x_j > 0", group="NMP onsets n = 1…50")
 def check_exact_nmp(ctx):
     from ..exact import exact_first_nmp_zero
 

@@ -189,7 +189,7 @@ PROSE: tuple[ProseStatement, ...] = (
        ("ch3.thm3.1.part3",)),
     _P(538, r"$\sum_{i=1}^n \Phi_i \phi_i > 1$ , at least one zero becomes nonminimum-phase",
        ("ch3.thm3.1.part3",)),
-    _P(542, r"is a polynomial of degree  $n$", ("prose.bn_degree",)),
+    _P(542, r"is a polynomial of degree  $n$", ("ch3.eq3.8",)),
     _P(550, r"is positive for  $x$  in some interval  $(0, x_d)$", ("ch3.thm3.1.part2",)),
     _P(556, r"is positive for all  $i$", ("ch2.eq2.21.Phi",)),
     _P(556, r"$0 \leq x_d \leq L$", ("ch3.thm3.1.part2",)),
@@ -470,41 +470,6 @@ def check_model_orders(ctx):
         "certified poles at every position tried, so the order is also the McMillan degree (the "
         "realisation is minimal). For Fig. 3.15 only the order is checked: the plant itself is "
         "not identifiable (ch3.ex3.4.plant), but every 5-mode beam of the family is of order 12")
-
-
-@claim("prose.bn_degree", chapter="CH3", source="§3.1.1, proof of Theorem 3.1 part 1 (line 542)",
-       statement="The numerator b_n(s) of the transfer function (3.7) is a polynomial of degree n")
-def check_bn_degree(ctx):
-    import mpmath
-
-    from ..model import BeamModel
-
-    rows, ok_lam, ok_s = [], True, True
-    for n in range(1, 9):
-        m = BeamModel(_beam(), n)
-        for x in (0.5, 1.5, 3.0):
-            num, _ = m.polynomials(x, digits=30)
-            lead = num[0]
-            deg_lam = len(num) - 1 if abs(lead) > mpmath.mpf(10) ** -20 else len(num) - 2
-            deg_s = len(m.transfer_function(x).num[0][0]) - 1
-            ok_lam &= deg_lam == n
-            ok_s &= deg_s == 2 * n
-            if x == 1.5:
-                rows.append(f"n={n}: deg_λ = {deg_lam}, deg_s = {deg_s}")
-    findings = ()
-    if ok_lam and ok_s:
-        findings = (Finding(
-            claim="b_n(s) is a polynomial of degree n (proof of Theorem 3.1, part 1)",
-            printed="degree n", computed="degree 2n in s (degree n in λ = s²)",
-            why="b_n(s) = a_n(s)/(ρL) with a_n(s) = Π(s² + ω_i²) − Σ s²K_iΠ(s² + ω_j²) (3.8): its "
-                "leading coefficient 1 − ΣK_i multiplies s^{2n}; 'degree n' holds for a_n(λ) of "
-                "(3.14), the form the rest of the proof uses"),)
-    return Outcome(
-        Verdict.DEVIATION if ok_lam and ok_s else Verdict.REFUTED, "deg b_n = n",
-        "x ∈ {0.5, 1.5, 3} ft, 30-digit coefficients: " + "; ".join(rows) + " (x = 1.5 ft shown; "
-        "the same at 0.5 and 3 ft)",
-        "true in λ = s², not in s: b_n(s) has degree 2n (2n − 2 at the positions where "
-        "ΣK_i = 1, the zero at infinity of Theorem 3.1 part 3)", findings=findings)
 
 
 @claim("prose.n1_section", chapter="CH3", source="§3.1.1, proof of Theorem 3.1 part 2 (line 566)",
