@@ -438,7 +438,21 @@ def minimax_parametrized(num, den, weights: Weights, x0, *, form: str = "remark2
         of degree 2n − 1 with ``n_real`` real roots.
     form : {"remark2", "quadratic"}
         Stable-polynomial parametrisation (see :func:`stable_poly`).
+    n_real : int
+        Number of real roots of χ_cl (parity of 2n − 1).
+    max_nfev : int
+        Budget of the least-squares solver.
+    check : bool
+        Check assumptions a)–d) of Theorem 3.2 first (:func:`check_assumptions`).
+    equations : {"points", "coefficients"}
+        How the equalizer identity (3.28) is imposed: ``"points"`` — the ratio
+        (|VS|² + |WT|²)/λ² − 1 at 2n frequencies (well scaled for the beam
+        examples); ``"coefficients"`` — the even coefficients of the
+        polynomial identity, unscaled (use it for plants whose roots are much
+        smaller than 1, where the frequency points crowd together).
     """
+    if equations not in ("points", "coefficients"):
+        raise ValueError(f"equations must be 'points' or 'coefficients', got {equations!r}")
     Psi, Phi = _normalise_plant(num, den)
     if check:
         check_assumptions(Psi, Phi, weights)

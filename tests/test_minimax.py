@@ -100,3 +100,10 @@ def test_stable_params_round_trip(n_real, n_pairs, form, rnd):
     np.testing.assert_allclose(back, chi, rtol=1e-8, atol=1e-8 * np.abs(chi).max())
     with pytest.raises(ValueError, match="not Hurwitz"):
         stable_params_from_poly(np.polymul(chi, [1.0, -1.0]), form)
+
+
+def test_parametrized_rejects_unknown_equation_mode():
+    w = double_integrator_weights(0.5, 0.1)
+    with pytest.raises(ValueError, match="equations must be"):
+        minimax_parametrized([0.0121, 0.0121 * 6.67], [1, 0, 17.24, 0, 0], w, [1.0] * 8,
+                             equations="pointz")

@@ -198,7 +198,8 @@ def check_Phi(ctx):
                    "closed form proved modulo (2.18); Φ_i = 2σ_i/(k_iL) > 0 because "
                    "cosh u + cos u > 0 and sinh u + sin u > 0 for u > 0",
                    printed_tex=r"\Phi_i = " + tex(printed_Phi()),
-                   computed_tex=r"\Phi_i = \frac{1}{L}\int_0^L \phi\,dx = " + tex(_one_fraction(derive_modes().Phi)))
+                   computed_tex=r"\Phi_i = \frac{1}{L}\int_0^L \phi\,dx = "
+                   + tex(_one_fraction(derive_modes().Phi)))
 
 
 # literature: Blevins, Formulas for Natural Frequency and Mode Shape (1979), Table 8-1

@@ -107,7 +107,8 @@ def _par(p):
 
 @claim("ch2.spillover.eq2.32", chapter=CH, source="§2.4.1, eqs. (2.27)–(2.32)",
        statement="With u = −K_n x̂_n (2.29), the observer (2.30) and e_n = x̂_n − x_n (2.31), the "
-                 "closed loop including the residual modes is (2.32)", group="spillover designs sample")
+                 "closed loop including the residual modes is (2.32)",
+       group="spillover designs sample")
 def check_augmented(ctx):
     d = derive_augmented_system()
     sym_ok = all(d["checks"].values())

@@ -332,7 +332,8 @@ def check_table32_b(ctx):
 
 @claim("ch3.table3.2.tau1.6", chapter=CH, source="§3.2.4, Example 3.3, Table 3.2 (τ₁ = 1.6, τ₂ = 0.04)",
        statement="Minimax compensator λ = .025, n = (16.16, 30.14, 147.54), m = (6319.1, 13431, 69445, 28834) "
-                 "and the nominal closed-loop poles with the 12th-order model", group="Example 3.3 design τ = (1.6, 0.04)")
+                 "and the nominal closed-loop poles with the 12th-order model",
+       group="Example 3.3 design τ = (1.6, 0.04)")
 def check_table32_a(ctx):
     r, rel, own, best, computed, cl12, clp = _table32(1.6, 0.04)
     pr = T32[(1.6, 0.04)]
@@ -351,7 +352,8 @@ def check_table32_a(ctx):
 
 @claim("ch3.table3.3.minimax", chapter=CH, source="§3.2.4, Example 3.3, Table 3.3",
        statement="Under a 30 % decrease of all modal frequencies of the evaluation model the minimax design "
-                 "(τ₁ = 1.6, τ₂ = .04) stays stable with the printed closed-loop poles", group="Example 3.3 design τ = (1.6, 0.04)")
+                 "(τ₁ = 1.6, τ₂ = .04) stays stable with the printed closed-loop poles",
+       group="Example 3.3 design τ = (1.6, 0.04)")
 def check_table33(ctx):
     pr = T32[(1.6, 0.04)]
     n12, d12 = _tf_polys(BeamModel(BEAM.frequency_scaled(0.7), 5).transfer_function(0.0))

@@ -524,7 +524,8 @@ def check_exact_convergence(ctx):
 
 @claim("ch3.exact.nmp", chapter=CH, source="§3.1.1, text after Theorem 3.1 (what it means for the PDE)",
        statement="'The larger n, the smaller the x at which NMP zeros appear': for the beam itself "
-                 "(the PDE) NMP zeros exist for every sensor position x_j > 0", group="NMP onsets n = 1…50")
+                 "(the PDE) NMP zeros exist for every sensor position x_j > 0",
+       group="NMP onsets n = 1…50")
 def check_exact_nmp(ctx):
     from ..exact import exact_first_nmp_zero
 

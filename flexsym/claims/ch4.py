@@ -198,7 +198,8 @@ def check_condition_numbers(ctx):
 # ------------------------------------------------------------------ Theorem 4.1
 @claim("ch4.thm4.1", chapter=CH, source="§4.1.2, Theorem 4.1, (4.3)–(4.5)",
        statement="If ‖F − Q‖₂ < 1, minimising J = ‖F − Q‖_F² over F ∈ 𝓕 reduces K₂(F); an "
-                 "example exists with ‖R‖₂ > 1 where minimising J worsens K₂", group="Example 4.2 placement search")
+                 "example exists with ‖R‖₂ > 1 where minimising J worsens K₂",
+       group="Example 4.2 placement search")
 def check_theorem_4_1(ctx):
     rng = np.random.default_rng(41)
     chain_ok = True
@@ -401,7 +402,8 @@ def check_example_kappa(ctx):
 
 
 @claim("ch4.example4.2.optimum", chapter=CH, source="§4.2 text; §4.1.3 step 4, (4.7)",
-       statement="The optimal sensor locations are x₁ = 3 ft (position) and x₂ = 0 ft (rate)", group="Example 4.2 placement search")
+       statement="The optimal sensor locations are x₁ = 3 ft (position) and x₂ = 0 ft (rate)",
+       group="Example 4.2 placement search")
 def check_example_optimum(ctx):
     res = _search("first")
     _, A, _, C_of_S, _ = _problem()
