@@ -144,6 +144,7 @@ th{background:#f0f0f0}
 .v-error{background:#f3c0c0}
 figure img{max-width:560px;margin:6px;border:1px solid #ddd}
 code{font-size:12px}
+.toc,.filters{font-size:14px}.filters select,.filters input{margin-right:6px}
 .math{display:block;max-width:46vw;overflow-x:auto;margin-top:4px}
 .math img.eq{vertical-align:middle}
 .matrix{display:inline-block;position:relative;padding:0 5px;margin:0 3px;vertical-align:middle}
@@ -159,6 +160,30 @@ code{font-size:12px}
 .cases{border-left:2px solid #222;border-radius:8px 0 0 8px;padding-left:6px}
 .cases .grid>span{justify-self:start}
 .printed-eqs{margin-top:4px}.printed-eqs .tag{color:#666;font-size:11px;margin-right:4px}
+"""
+
+
+# progressive enhancement: without scripts every row stays visible
+_FILTER_JS = """
+(function () {
+  var v = document.getElementById('f-verdict'), c = document.getElementById('f-chapter'),
+      t = document.getElementById('f-text'), n = document.getElementById('f-count');
+  var rows = document.querySelectorAll('#verdicts tr[data-verdict]');
+  function apply() {
+    var q = t.value.toLowerCase(), shown = 0;
+    rows.forEach(function (r) {
+      var ok = (!v.value || r.dataset.verdict === v.value) &&
+               (!c.value || r.dataset.chapter === c.value) &&
+               (!q || r.textContent.toLowerCase().indexOf(q) >= 0);
+      r.style.display = ok ? '' : 'none';
+      shown += ok ? 1 : 0;
+    });
+    n.textContent = shown + ' of ' + rows.length + ' claims';
+  }
+  [v, c].forEach(function (el) { el.addEventListener('change', apply); });
+  t.addEventListener('input', apply);
+  apply();
+})();
 """
 
 
@@ -202,7 +227,9 @@ def write_html(results: Sequence[ClaimResult], out_dir: Path, artifacts: Sequenc
     for r in results:
         o = r.outcome
         ledger.append(
-            f'<tr id="{e(r.claim.id)}" class="{_vclass(o.verdict.value)}"><td><code>{e(r.claim.id)}'
+            f'<tr id="{e(r.claim.id)}" class="{_vclass(o.verdict.value)}" '
+            f'data-verdict="{e(o.verdict.value)}" data-chapter="{e(r.claim.chapter)}">'
+            f"<td><code>{e(r.claim.id)}"
             f"</code></td><td>{e(r.claim.source)}</td><td>{e(r.claim.statement)}"
             f"{_printed_equations(r.claim)}</td>"
             f"<td>{e(o.verdict.value)}</td><td>{_cell(o.printed, o.printed_tex)}</td>"
@@ -232,17 +259,26 @@ def write_html(results: Sequence[ClaimResult], out_dir: Path, artifacts: Sequenc
              for p in sorted((out_dir / sub).glob(pattern))]
     if links:
         arts += "<li>files: " + ", ".join(links) + "</li>"
+    vopts = "".join(f"<option>{e(v.value)}</option>" for v in _ORDER)
+    copts = "".join(f"<option>{e(c)}</option>" for c in sorted({r.claim.chapter for r in results}))
     doc = f"""<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>flexsym reproduction report</title>
 <style>{_CSS}</style></head><body>
 <h1>flexsym reproduction report</h1>
 <p>Every registered statement of the dissertation <em>Robust Control of Flexible Structures</em>
 with its verdict: printed and computed values side by side, and the reason.</p>
+<p class="toc"><a href="#counts">counts</a> · <a href="#errata">errata</a> ·
+<a href="#claims">claims</a> · <a href="#prose">numerical statements of the text</a> ·
+<a href="#artifacts">derivations and notebooks</a> · <a href="#figures">figures</a></p>
 <h2>Counts</h2><table id="counts"><tr><th>chapter</th>{head}</tr>{''.join(rows)}</table>
 <h2>Errata (misprints and errors found)</h2>
 <table id="errata"><tr><th>claim</th><th>statement</th><th>printed</th><th>correct</th>
 <th>evidence</th></tr>{''.join(errata) or '<tr><td colspan=5>none</td></tr>'}</table>
-<h2>Claims</h2>
+<h2 id="claims">Claims</h2>
+<p class="filters">Show: <select id="f-verdict"><option value="">every verdict</option>{vopts}</select>
+<select id="f-chapter"><option value="">every chapter</option>{copts}</select>
+<input id="f-text" type="search" placeholder="filter by text, e.g. Table 3.2">
+<span id="f-count"></span></p>
 <table id="verdicts"><tr><th>id</th><th>source</th><th>statement</th><th>verdict</th>
 <th>printed</th><th>computed</th><th>reason</th><th>check</th></tr>{''.join(ledger)}</table>
 <h2>Numerical statements of the text</h2>
@@ -250,8 +286,9 @@ with its verdict: printed and computed values side by side, and the reason.</p>
 each with the claims that decide it (coloured by verdict) or the reason none is needed.</p>
 <table id="prose"><tr><th>line</th><th>quote</th><th>decided by</th><th>note</th></tr>
 {''.join(prose)}</table>
-<h2>Derivations and notebooks</h2><ul>{arts or '<li>not built in this run</li>'}</ul>
-<h2>Figures</h2>{''.join(figs) or '<p>none</p>'}
+<h2 id="artifacts">Derivations and notebooks</h2><ul>{arts or '<li>not built in this run</li>'}</ul>
+<h2 id="figures">Figures</h2>{''.join(figs) or '<p>none</p>'}
+<script>{_FILTER_JS}</script>
 </body></html>
 """
     path = out_dir / "report.html"

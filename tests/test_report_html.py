@@ -45,3 +45,5 @@ def test_html_renders_in_chromium(report, tmp_path):
     assert table.count("<tr id=") == len(claims)
     for c in claims:
         assert f'id="{c["id"]}"' in table
+    # the inline filter script ran (it counts the rows it shows: all, with no filter set)
+    assert f'id="f-count">{len(claims)} of {len(claims)} claims<' in dom
