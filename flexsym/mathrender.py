@@ -38,10 +38,13 @@ class MathError(ValueError):
     """A LaTeX string that mathtext cannot typeset."""
 
 
+def _subscript(counts) -> str:
+    """``((x, 2), (t, 1))`` → ``"xxt"``: the variables of a derivative as a subscript."""
+    return "".join(str(v) * int(n) for v, n in counts)
+
+
 def _subscripted(f: AppliedUndef, counts, args) -> sp.Expr:
-    sub = "".join(str(v) * int(n) for v, n in counts)
-    name = f.func.__name__
-    return sp.Function(f"{name}_{{{sub}}}")(*args)
+    return sp.Function(f"{f.func.__name__}_{{{_subscript(counts)}}}")(*args)
 
 
 def display_form(expr: sp.Basic) -> sp.Basic:
@@ -111,8 +114,8 @@ class _DisplayPrinter(_Printer):
 
     def _print_Derivative(self, expr):
         if isinstance(expr.expr, (sp.Add, sp.Mul)):
-            sub = "".join(str(v) * int(n) for v, n in expr.variable_count)
-            return r"\left(%s\right)_{%s}" % (self._print(expr.expr), sub)
+            return r"\left(%s\right)_{%s}" % (self._print(expr.expr),
+                                               _subscript(expr.variable_count))
         return super()._print_Derivative(expr)
 
 
@@ -123,22 +126,24 @@ def _parser():
     return MathTextParser("path")
 
 
-def tex_error(s: str) -> str | None:
-    """Why mathtext cannot typeset ``s`` (one line), or None if it can."""
+def _parse_error(s: str, fontsize: float = 12.0) -> str | None:
+    """mathtext's one-line complaint about the math-mode string ``s``, or None."""
     from matplotlib.font_manager import FontProperties
 
+    try:
+        _parser().parse(f"${s}$", 72, FontProperties(size=fontsize))
+    except (ValueError, RuntimeError) as exc:
+        return str(exc).strip().splitlines()[0]
+    return None
+
+
+def tex_error(s: str) -> str | None:
+    """Why mathtext cannot typeset ``s`` (one line), or None if it can."""
     for piece in _pieces(s):
-        if isinstance(piece, _Grid):
-            cells = [c for row in piece for c in row]
-        else:
-            cells = [piece]
-        for c in cells:
-            if not c.strip():
-                continue
-            try:
-                _parser().parse(f"${c}$", 72, FontProperties(size=12))
-            except (ValueError, RuntimeError) as exc:
-                return str(exc).strip().splitlines()[0] + f" in {c[:60]!r}"
+        for c in ([c for row in piece for c in row] if isinstance(piece, _Grid) else [piece]):
+            err = _parse_error(c) if c.strip() else None
+            if err is not None:
+                return err + f" in {c[:60]!r}"
     return None
 
 
@@ -171,16 +176,12 @@ def tex_to_svg(s: str, fontsize: float = 12.0) -> bytes:
     The SVG carries no date, so the same input gives the same bytes.
     """
     from matplotlib.figure import Figure
-    from matplotlib.font_manager import FontProperties
 
-    math = f"${s}$"
-    try:
-        _parser().parse(math, 72, FontProperties(size=fontsize))
-    except (ValueError, RuntimeError) as exc:
-        raise MathError(f"mathtext cannot typeset {s[:80]!r}: "
-                        f"{str(exc).strip().splitlines()[0]}") from None
+    err = _parse_error(s, fontsize)
+    if err is not None:
+        raise MathError(f"mathtext cannot typeset {s[:80]!r}: {err}")
     fig = Figure(figsize=(0.01, 0.01))
-    fig.text(0, 0, math, fontsize=fontsize)
+    fig.text(0, 0, f"${s}$", fontsize=fontsize)
     buf = io.BytesIO()
     fig.savefig(buf, format="svg", bbox_inches="tight", pad_inches=0.02, transparent=True,
                 metadata={"Date": None, "Creator": None})
@@ -201,16 +202,17 @@ def html_math(s: str) -> str:
     """
     if not s:
         return ""
-    if tex_error(s) is not None:
-        return f"<code class='tex-fallback'>{html.escape(s)}</code>"
     parts = []
-    for piece in _pieces(s):
-        if isinstance(piece, _Grid):
-            ncol = max(len(row) for row in piece)
-            cells = "".join(f"<span>{_img(c) if c else ''}</span>"
-                            for row in piece for c in row + [""] * (ncol - len(row)))
-            parts.append(f"<span class='{piece.style}'><span class='grid' style="
-                         f"'grid-template-columns:repeat({ncol},auto)'>{cells}</span></span>")
-        elif piece.strip():
-            parts.append(_img(piece.strip()))
+    try:  # each cell is parsed once, by tex_to_svg
+        for piece in _pieces(s):
+            if isinstance(piece, _Grid):
+                ncol = max(len(row) for row in piece)
+                cells = "".join(f"<span>{_img(c) if c else ''}</span>"
+                                for row in piece for c in row + [""] * (ncol - len(row)))
+                parts.append(f"<span class='{piece.style}'><span class='grid' style="
+                             f"'grid-template-columns:repeat({ncol},auto)'>{cells}</span></span>")
+            elif piece.strip():
+                parts.append(_img(piece.strip()))
+    except MathError:
+        return f"<code class='tex-fallback'>{html.escape(s)}</code>"
     return "<span class='math'>" + "".join(parts) + "</span>"

@@ -3,13 +3,13 @@ from __future__ import annotations
 
 import importlib
 import re
-from pathlib import Path
 
 import pytest
 
 from flexsym import claims as reg
+from flexsym import thesis
 
-THESIS = Path(__file__).resolve().parents[2] / "shared" / "seeds" / "000_42def49a44f32580.txt"
+THESIS = thesis.THESIS
 _ITEM = re.compile(r"\b(Theorem|Lemma|Definition|Example|Table|Fig\.|Figs\.|Figures)\s*(\d+)\.(\d+)")
 _KIND = {"Fig.": "Fig", "Figs.": "Fig", "Figures": "Fig"}
 
