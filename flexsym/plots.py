@@ -17,7 +17,8 @@ __all__ = [
     "pole_zero_plot", "loci_plot", "gain_sum_plot", "mode_shapes_plot", "convergence_plot",
     "root_locus_plot", "bode_plot", "step_plot", "equalizer_plot", "step_bode_plot",
     "pole_map_plot", "mixsyn_trend_plot", "landscape_plot", "fem_convergence_plot",
-    "spillover_sweep_plot",
+    "spillover_sweep_plot", "stability_intervals_plot", "frequency_loci_plot",
+    "study_histogram_plot", "study_map_plot",
 ]
 
 
@@ -505,3 +506,232 @@ def spillover_sweep_plot(eps, abscissa, certificates: dict, *, title: str = ""):
     ax.grid(alpha=0.3, which="both")
     fig.tight_layout()
     return fig
+
+
+# --------------------------------------------------------------------------
+# robustness over a parameter (flexsym.robust) and studies (flexsym.study)
+# --------------------------------------------------------------------------
+def _intervals_rows(result):
+    """(lo, hi, state) float rows of a :class:`flexsym.robust.StabilityIntervals`."""
+    return [(float(iv.lo.mid()), float(iv.hi.mid()), iv.stable) for iv in result.intervals]
+
+
+_STATE_COLOUR = {True: "tab:green", False: "tab:red", None: "0.6"}
+
+
+def stability_intervals_plot(results: dict, *, marks: dict | None = None, title: str = "",
+                             xlabel: str = "frequency scale f (ω_i → f ω_i)", log: bool = True):
+    """Certified stable (green) and unstable (red) intervals of several loops on one axis.
+
+    Parameters
+    ----------
+    results : dict
+        ``{label: flexsym.robust.StabilityIntervals}``, one row each (top to bottom).
+    marks : dict or None
+        ``{label: p}``: a tested parameter value drawn on that row (e.g. the text's 30 % drop).
+    title, xlabel : str
+        Labels.
+    log : bool
+        Logarithmic parameter axis.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> from flexsym.robust import polynomial_family, stability_intervals
+    >>> res = stability_intervals(polynomial_family([1, 3, 3, [1, 1]], "k"), 0.5, 20)
+    >>> fig = stability_intervals_plot({"(s + 1)³ + k": res}, marks={"(s + 1)³ + k": 4.0})
+    >>> [round(float(p.get_width()), 6) for p in fig.axes[0].patches]  # stable (0.5, 8), unstable
+    [7.5, 12.0]
+    """
+    plt = _plt()
+    labels = list(results)
+    fig, ax = plt.subplots(figsize=(7.0, 0.55 * len(labels) + 1.3))
+    for row, label in enumerate(labels):
+        y = len(labels) - 1 - row
+        for lo, hi, state in _intervals_rows(results[label]):
+            ax.barh(y, hi - lo, left=lo, height=0.6, color=_STATE_COLOUR[state],
+                    edgecolor="k", lw=0.4)
+        if marks and label in marks:
+            ax.plot([marks[label]], [y], "kv", ms=7)
+    ax.set_yticks(range(len(labels)), labels[::-1], fontsize=8)
+    if log:
+        ax.set_xscale("log")
+    ax.axvline(1.0, color="k", lw=0.6, ls=":")
+    ax.set_xlabel(xlabel)
+    ax.set_title(title or "certified stability intervals (green stable, red unstable, ▼ tested)",
+                 fontsize=9)
+    fig.tight_layout()
+    return fig
+
+
+def frequency_loci_plot(fs, roots, result=None, *, marks: Sequence[float] = (), title: str = "",
+                        xlabel: str = "frequency scale f (ω_i → f ω_i)"):
+    """Closed-loop root loci over a parameter, coloured by it, above its certified intervals.
+
+    Parameters
+    ----------
+    fs : array_like
+        Parameter values, shape (N,) (positive: the colour scale is logarithmic).
+    roots : array_like
+        Closed-loop roots at each value, shape (N, n) (complex).
+    result : flexsym.robust.StabilityIntervals or None
+        Drawn as a bar under the loci (green stable, red unstable).
+    marks : sequence of float
+        Parameter values whose roots are drawn as black crosses (e.g. the tested point).
+    title, xlabel : str
+        Labels.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Examples
+    --------
+    The roots of s² + (f − 1)s + 1 cross the imaginary axis at f = 1:
+
+    >>> fs = np.geomspace(0.1, 10, 50)
+    >>> roots = np.array([np.roots([1, f - 1, 1]) for f in fs])
+    >>> fig = frequency_loci_plot(fs, roots, marks=[1.0])
+    >>> len(fig.axes[0].collections) >= 1
+    True
+    """
+    import matplotlib.colors as mcolors
+
+    fs = np.asarray(fs, dtype=float)
+    roots = np.asarray(roots, dtype=complex)
+    if fs.ndim != 1 or roots.ndim != 2 or roots.shape[0] != fs.shape[0] or not (fs > 0).all():
+        raise ValueError("fs must be (N,) positive and roots (N, n)")
+    plt = _plt()
+    if result is None:
+        fig, ax = plt.subplots(figsize=(6.4, 4.8))
+        bar = None
+    else:
+        fig, (ax, bar) = plt.subplots(2, 1, figsize=(6.4, 5.6),
+                                      gridspec_kw={"height_ratios": [5, 1]})
+    norm = mcolors.LogNorm(vmin=fs.min(), vmax=fs.max())
+    cs = np.repeat(fs, roots.shape[1])
+    sc = ax.scatter(roots.real.ravel(), roots.imag.ravel(), c=cs, norm=norm, s=4, cmap="viridis")
+    for f in marks:
+        k = int(np.argmin(np.abs(np.log(fs / f))))
+        ax.plot(roots[k].real, roots[k].imag, "kx", ms=6, label=f"f = {fs[k]:.3g}")
+    _symlog_imag(ax, roots.ravel())
+    ax.axvline(0.0, color="k", lw=0.8)
+    ax.set_xlabel("Re s")
+    ax.set_ylabel("Im s")
+    if marks:
+        ax.legend(fontsize=8)
+    fig.colorbar(sc, ax=ax, label="f")
+    ax.set_title(title or "closed-loop roots over the frequency scale", fontsize=9)
+    if bar is not None:
+        for lo, hi, state in _intervals_rows(result):
+            bar.barh(0, hi - lo, left=lo, color=_STATE_COLOUR[state], edgecolor="k", lw=0.4)
+        for f in marks:
+            bar.plot([f], [0], "kv", ms=7)
+        bar.set_xscale("log")
+        bar.set_yticks([])
+        bar.set_xlabel(xlabel + ": certified stable (green) / unstable (red)", fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def study_histogram_plot(values, stable=None, *, bins: int = 60, xlabel: str = "", title: str = ""):
+    """Histogram of a Monte Carlo study's per-sample value, stable and unstable samples stacked.
+
+    Parameters
+    ----------
+    values : array_like
+        One value per sample (e.g. the spectral abscissa max Re s of each closed loop).
+    stable : array_like of bool or None
+        Per sample: certified stable (stacked in green) or not (red).
+    bins : int
+        Number of bins.
+    xlabel, title : str
+        Labels.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> v = np.linspace(-1, 1, 101)
+    >>> fig = study_histogram_plot(v, v < 0, bins=10)
+    >>> float(sum(p.get_height() for p in fig.axes[0].patches))
+    101.0
+    """
+    values = np.asarray(values, dtype=float)
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(6.0, 3.6))
+    edges = np.histogram_bin_edges(values[np.isfinite(values)], bins=bins)
+    if stable is None:
+        ax.hist(values, bins=edges, color="0.5")
+    else:
+        stable = np.asarray(stable, dtype=bool)
+        ax.hist([values[stable], values[~stable]], bins=edges, stacked=True,
+                color=["tab:green", "tab:red"], label=["stable", "unstable"])
+        ax.legend(fontsize=8)
+    ax.set_xlabel(xlabel or "value")
+    ax.set_ylabel("samples")
+    ax.set_title(title or "Monte Carlo study", fontsize=9)
+    fig.tight_layout()
+    return fig
+
+
+def study_map_plot(x, y, state, *, xlabel: str = "", ylabel: str = "", title: str = "",
+                   logy: bool = False):
+    """A stability map of a grid study: cells stable (green), unstable (red), undecided (grey).
+
+    Parameters
+    ----------
+    x, y : array_like
+        Grid values of the two parameters, shapes (nx,) and (ny,).
+    state : array_like
+        Shape (nx, ny): 1 stable, 0 unstable, −1 undecided.
+    xlabel, ylabel, title : str
+        Labels.
+    logy : bool
+        Logarithmic second axis (e.g. a frequency scale).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> x, y = np.linspace(0, 3, 4), np.linspace(0.5, 2, 3)
+    >>> fig = study_map_plot(x, y, np.ones((4, 3), int))
+    >>> fig.axes[0].collections[0].get_array().shape     # (ny, nx) cells
+    (3, 4)
+    """
+    import matplotlib.colors as mcolors
+
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    state = np.asarray(state)
+    if state.shape != (x.size, y.size):
+        raise ValueError(f"state must have shape ({x.size}, {y.size}), got {state.shape}")
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(6.0, 4.4))
+    cmap = mcolors.ListedColormap(["0.6", "tab:red", "tab:green"])
+    ax.pcolormesh(*_cell_edges(x, y, logy), state.T, cmap=cmap, vmin=-1.5, vmax=1.5,
+                  shading="flat")
+    if logy:
+        ax.set_yscale("log")
+    ax.set_xlabel(xlabel or "first parameter")
+    ax.set_ylabel(ylabel or "second parameter")
+    ax.set_title(title or "stability map (green stable, red unstable, grey undecided)", fontsize=9)
+    fig.tight_layout()
+    return fig
+
+
+def _cell_edges(x, y, logy):
+    def edges(v, log):
+        if v.size == 1:
+            return np.array([v[0] * 0.9, v[0] * 1.1]) if log else np.array([v[0] - 0.5, v[0] + 0.5])
+        w = np.log(v) if log else v
+        mid = (w[1:] + w[:-1]) / 2
+        e = np.r_[w[0] - (mid[0] - w[0]), mid, w[-1] + (w[-1] - mid[-1])]
+        return np.exp(e) if log else e
+    return edges(x, False), edges(y, logy)

@@ -84,6 +84,7 @@ __all__ = [
     "polynomial_family",
     "loop_family",
     "callable_family",
+    "matrix_family",
     "routh_count",
     "StabilityInterval",
     "StabilityBoundary",
@@ -847,6 +848,99 @@ def callable_family(function: Callable, degree: int, parameters: str | Sequence[
     return CharacteristicFamily(parameters=names, squared=(False,) * len(names),
                                 function=function, degree=degree,
                                 description=f"callable in {', '.join(names)}")
+
+
+def matrix_family(M0, M1, parameter: str = "p", *, squared: bool = False,
+                  description: str | None = None) -> CharacteristicFamily:
+    """χ(s; p) = det(sI − M₀ − p M₁) (or p² M₁): a closed loop given by its state matrix.
+
+    For loops that are not one plant times one controller — an observer-based
+    controller with several sensors (a SIMO design), any state-space closed loop —
+    whose state matrix is affine in p (or in u = p², ``squared``).  The frequency
+    scale f of a modal model is such a parameter: ω_i → f ω_i changes only the −ω_i²
+    entries of the modal state matrix (2.26) of [Thesis]_ (the mode shapes, hence B
+    and C, do not depend on EI), so the closed-loop matrix is M₀ + f² M₁.
+
+    The entries are taken as exact binary rationals (as every float64 of a
+    python-control object in :func:`loop_family`), and χ is computed exactly: the
+    degree in p (in u) is at most r = rank M₁, so χ is interpolated from exact
+    characteristic polynomials (``fmpq_mat.charpoly``) at the integer nodes 0, …, r
+    and checked at r + 1.  The family is exact: :func:`stability_intervals` then
+    works in rational arithmetic.
+
+    Parameters
+    ----------
+    M0, M1 : array_like
+        Square real matrices of one size (float64 entries, finite).
+    parameter : str
+        The parameter's name.
+    squared : bool
+        M(p) = M₀ + p² M₁ (the family is polynomial in u = p², reported in p).
+    description : str or None
+        What the matrix is, for reports.
+
+    Returns
+    -------
+    CharacteristicFamily
+
+    Examples
+    --------
+    The companion matrix of s² + p s + 1 (M₁ changes one entry) is stable for p > 0:
+
+    >>> fam = matrix_family([[0, 1], [-1, 0]], [[0, 0], [0, -1]], "p")
+    >>> fam.float_coefficients(2.0).tolist()
+    [1.0, 2.0, 1.0]
+    >>> [(float(i.lo), float(i.hi)) for i in stability_intervals(fam, -1, 1).stable]
+    [(0.0, 1.0)]
+
+    Verifying the definition: at a point the coefficients are those of
+    ``numpy.poly`` of the matrix M₀ + p M₁:
+
+    >>> rng = np.random.default_rng(1)
+    >>> A, B = rng.normal(size=(4, 4)), rng.normal(size=(4, 4))
+    >>> fam = matrix_family(A, B, "p")
+    >>> bool(np.allclose(fam.float_coefficients(0.3), np.poly(A + 0.3 * B)))
+    True
+    """
+    flint = _flint()
+    if not isinstance(parameter, str) or not parameter:
+        raise ValueError(f"parameter must be a name, got {parameter!r}")
+    mats = []
+    for M, name in ((M0, "M0"), (M1, "M1")):
+        a = np.asarray(M, dtype=float)
+        if a.ndim != 2 or a.shape[0] != a.shape[1] or a.shape[0] == 0:
+            raise ValueError(f"{name} must be a non-empty square matrix, got shape {a.shape}")
+        if not np.isfinite(a).all():
+            raise ValueError(f"{name} has a non-finite entry")
+        mats.append(a)
+    if mats[0].shape != mats[1].shape:
+        raise ValueError(f"M0 and M1 must have one shape, got {mats[0].shape} and {mats[1].shape}")
+    n = mats[0].shape[0]
+    Q0, Q1 = (flint.fmpq_mat(n, n, [_q(float(v), "M") for v in a.ravel()]) for a in mats)
+    r = Q1.rank()
+    xs = [flint.fmpq(i) for i in range(r + 2)]
+    ys = [list((Q0 + Q1 * x).charpoly().coeffs()) for x in xs]  # ascending in s
+    coeffs = []  # ascending in s: fmpq_poly in p (or u)
+    for k in range(n + 1):
+        vals = [y[k] for y in ys]
+        c = list(vals[: r + 1])
+        for j in range(1, r + 1):
+            for i in range(r, j - 1, -1):
+                c[i] = (c[i] - c[i - 1]) / (xs[i] - xs[i - j])
+        poly = flint.fmpq_poly([c[r]])
+        for i in range(r - 1, -1, -1):
+            poly = poly * flint.fmpq_poly([-xs[i], 1]) + c[i]
+        if poly(xs[r + 1]) != vals[r + 1]:  # pragma: no cover - deg ≤ rank M1 is a theorem
+            raise CertificationError("matrix_family: interpolation disagrees with deg ≤ rank M1")
+        coeffs.append(poly)
+    dicts = [{(e,): c for e, c in enumerate(p.coeffs()) if c != 0} for p in coeffs]
+
+    def build(prec):
+        return [{**d} for d in dicts]
+
+    what = description or f"det(sI − M0 − {parameter}{'²' if squared else ''} M1), order {n}"
+    return CharacteristicFamily(parameters=(parameter,), squared=(bool(squared),), builder=build,
+                                description=what)
 
 
 # --------------------------------------------------------------------------

@@ -340,6 +340,82 @@ def test_beam_boundaries_from_direct_models(beam_intervals):
             assert (poles.real.max() < 0) == (side == 1), (f, poles.real.max())
 
 
+
+# --------------------------------------------------------------------------
+# closed loops given by their state matrix: det(sI − M0 − p M1)
+# --------------------------------------------------------------------------
+small_int_matrices = st.lists(st.integers(-4, 4), min_size=9, max_size=9).map(
+    lambda v: np.array(v, float).reshape(3, 3))
+
+
+@given(small_int_matrices, small_int_matrices, st.integers(-24, 24), st.booleans())
+@example(np.zeros((3, 3)), np.eye(3), 3, False)  # rank M1 = 3: degree 3 in p
+def test_matrix_family_is_the_characteristic_polynomial(M0, M1, eighths, squared):
+    """At a dyadic p = k/8 the family's coefficients are exact balls equal to those of
+    det(sI − M0 − p M1) (or p² M1), computed independently by SymPy's Berkowitz charpoly in
+    exact arithmetic."""
+    import sympy as sp
+
+    fam = robust.matrix_family(M0, M1, "p", squared=squared)
+    assert fam.exact and fam.squared == (squared,)
+    q = sp.Rational(eighths, 8)
+    M = sp.Matrix(M0.astype(int)) + (q ** 2 if squared else q) * sp.Matrix(M1.astype(int))
+    ref = M.charpoly(sp.Symbol("s")).all_coeffs()
+    got = fam.coefficients(Fraction(eighths, 8))
+    assert all(c.is_exact() for c in got)
+    assert got == [flint.arb(flint.fmpq(int(c.p), int(c.q))) for c in ref]
+
+
+def test_matrix_family_float_coefficients_are_numpy_poly():
+    """Float64 evaluation against numpy.poly of the matrix (the defining property, 8×8)."""
+    rng = np.random.default_rng(7)
+    A, B = rng.normal(size=(8, 8)), np.diag(rng.normal(size=8))
+    fam = robust.matrix_family(A, B, "f", squared=True)
+    for f in (0.1, 0.9, 3.0):
+        np.testing.assert_allclose(fam.float_coefficients(f), np.poly(A + f * f * B),
+                                   rtol=1e-9, atol=1e-9)
+
+
+def test_matrix_family_known_intervals():
+    """Companion matrices: (s + 1)³ + k is stable iff −1 < k < 8; s³ + 2s² + 2s + f² (the
+    constant term f² enters through M1) iff 0 < f² < a₂a₁ = 4 (Routh), so f ∈ (0, 2)."""
+    comp = [[0, 1, 0], [0, 0, 1], [-1, -3, -3]]
+    res = stability_intervals(robust.matrix_family(comp, [[0, 0, 0]] * 2 + [[-1, 0, 0]], "k"),
+                              -5, 20)
+    assert [(float(i.lo.mid()), float(i.hi.mid())) for i in res.stable] == [(-1.0, 8.0)]
+    assert res.method == "exact" and all(i.lo.rad() == 0 for i in res.stable)
+    res = stability_intervals(robust.matrix_family(
+        [[0, 1, 0], [0, 0, 1], [0, -2, -2]], [[0, 0, 0]] * 2 + [[-1, 0, 0]], "f", squared=True),
+        0.5, 3)
+    assert [(float(i.lo), float(i.hi)) for i in res.stable] == [(0.5, 2.0)]
+    assert res.state(2.5) is False
+
+
+def test_matrix_family_of_the_beam_loop_agrees_with_loop_family(beam_intervals):
+    """The loop of the printed Table 3.2 compensator as a state matrix: the modal realisation
+    (2.26) of the float64 model (only the −ω_i² entries scale, by f²) in feedback with a
+    realisation of the compensator.  Its certified interval (exact arithmetic on the float64
+    data) and the ball-arithmetic interval from the beam (loop_family) are two certificates of
+    two slightly different loops: the float64 modal data carry relative errors ~1e-15, which
+    move a simple boundary by that times its condition (measured difference 1.6e-13
+    relative); 1e-9 would expose any mismatch of the scaling law (a 1e-6 change of f moves
+    the crossing pair visibly)."""
+    G = MODEL.state_space([0.0])
+    A, B, C = (np.asarray(M, float) for M in (G.A, G.B, G.C))
+    K = control.ss(control.tf(COMP.rho, COMP.sigma))
+    Ac, Bc, Cc, Dc = (np.asarray(M, float) for M in (K.A, K.B, K.C, K.D))
+    stiff = np.zeros_like(A)
+    for j in range(A.shape[0] // 2):
+        stiff[2 * j + 1, 2 * j] = A[2 * j + 1, 2 * j]
+    M0 = np.block([[A - stiff - B @ Dc @ C, -B @ Cc], [Bc @ C, Ac]])
+    M1 = np.zeros_like(M0)
+    M1[:A.shape[0], :A.shape[0]] = stiff
+    res = stability_intervals(robust.matrix_family(M0, M1, "f", squared=True), 0.05, 20)
+    assert res.complete and res.method == "exact"
+    (iv,), (ref,) = res.stable, beam_intervals.stable
+    for a, b in ((iv.lo, ref.lo), (iv.hi, ref.hi)):
+        assert abs(float(a.mid()) / float(b.mid()) - 1) < 1e-9
+
 # --------------------------------------------------------------------------
 # two parameters
 # --------------------------------------------------------------------------

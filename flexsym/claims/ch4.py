@@ -58,7 +58,7 @@ from . import Finding, Outcome, Verdict, claim
 from .calibration import spread
 from .compare import THESIS_READING, match, verdict
 
-__all__ = ["compare_theorem_4_2"]
+__all__ = ["compare_theorem_4_2", "table_4_2_controllers"]
 
 CH = "CH4"
 BEAM = beam_3ft()
@@ -526,6 +526,30 @@ def check_table_4_1(ctx):
         "calibrated from the corners of P_4's rounding box, the eigenvalues re-solved on each "
         "(flexsym.claims.compare, flexsym.claims.calibration); frequencies agree to ≤ 0.15 %",
         figures=figs)
+
+
+def table_4_2_controllers(u0: str = "first") -> dict:
+    """The three observer controllers of Table 4.2, as :func:`check_table_4_2` builds them.
+
+    Keys are those of ``TABLE_4_2`` (SISO collocated, SIMO at the arbitrary and at the
+    optimal sensors); each value is a dict with ``positions`` and ``rates`` (the sensors of
+    the evaluation model ``BeamModel(beam, 5).state_space(positions, rates)``), ``rom`` =
+    (A, B, C) of the ROM the controller is built on, and the gains ``K``, ``L``: u = −K x̂,
+    dx̂/dt = A x̂ + B u + L (y − C x̂).  The eigenvalues are those solved from Table 4.1
+    (:func:`inferred_eigenvalues` with ``u0``).
+    """
+    rom, A, B, C_of_S, _ = _problem()
+    p, _ = inferred_eigenvalues(u0)
+    K, obs, ctrl, F1, U1, Q, d = _design(p, u0)
+    G0 = rom.state_space([0.0])
+    C0 = np.asarray(G0.C)
+    Ls = place_poles_observer(G0.A, G0.C, obs).L
+    rows = ((([0.0], []), (A, B, C0), Ls),
+            (([S_ARB[0]], [S_ARB[1]]), (A, B, C_of_S(S_ARB)), gain_from_eigenstructure(F1, U1)),
+            (([S_OPT_PRINTED[0]], [S_OPT_PRINTED[1]]), (A, B, C_of_S(S_OPT_PRINTED)), d.L))
+    return {name: {"positions": list(pos), "rates": list(rat), "rom": rom_abc,
+                   "K": np.asarray(K, float), "L": np.asarray(L, float)}
+            for name, ((pos, rat), rom_abc, L) in zip(TABLE_4_2, rows)}
 
 
 @claim("ch4.table4.2", chapter=CH, source="§4.2, Table 4.2 and text",
