@@ -6,13 +6,10 @@ are here, beside the derivation they check.
 """
 from __future__ import annotations
 
-import doctest
-
 import pytest
 import sympy as sp
 from sympy.calculus.euler import euler_equations
 
-import flexsym.hamilton as hamilton
 from flexsym.claims.ch2 import check_against_printed, hamilton_findings
 from flexsym.hamilton import (
     beam_symbols, derive_beam_equations, first_variation, integrate_by_parts,
@@ -146,7 +143,3 @@ def test_first_variation_of_quadratic():
 def test_unknown_keyword_raises():
     with pytest.raises(TypeError):
         derive_beam_equations(uniform=True, normalise=True)
-
-
-def test_doctests():
-    assert doctest.testmod(hamilton).failed == 0

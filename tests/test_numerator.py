@@ -6,7 +6,6 @@ numerator_findings); they are tested here, beside the derivation they check.
 """
 from __future__ import annotations
 
-import doctest
 import functools
 import math
 
@@ -362,8 +361,7 @@ def test_cached_and_immutable():
     assert prove_printed_identities(3)["numerator_3_8"] is True
 
 
-def test_all_and_doctests():
+def test_all_names_exist():
+    # the module's doctests run in tests/test_doctests.py
     for name in numerator_module.__all__:
         assert hasattr(numerator_module, name)
-    res = doctest.testmod(numerator_module, optionflags=doctest.ELLIPSIS)
-    assert res.attempted > 0 and res.failed == 0
