@@ -16,7 +16,7 @@ from ._common import CliError
 
 __all__ = ["main"]
 
-SUBCOMMANDS = ("modes", "zeros", "loci", "leadlag", "minimax", "placement", "reproduce")
+SUBCOMMANDS = ("modes", "zeros", "loci", "leadlag", "minimax", "placement", "study", "reproduce")
 """Modules ``flexsym.cli.<name>`` whose ``register(subparsers)`` adds a subcommand."""
 
 
