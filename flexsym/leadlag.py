@@ -53,6 +53,9 @@ __all__ = [
     "PlantClass",
     "classify_plant",
     "classify_beam",
+    "structure_model",
+    "class_plant",
+    "plant_from_structure",
     "GeneralizedLeadLag",
     "theorem33_conditions",
     "closed_loop_poles",
@@ -285,6 +288,8 @@ class PlantClass:
     n: tuple
     in_class: bool
     reason: str
+    condition: str = ""
+    """The condition of (3.38) that fails (empty when ``in_class``), e.g. ``"K_g > 0"``."""
 
     def set_of(self, k: int) -> int:
         """The set index j (0-based) of pole P_k (k = 1 … n_r)."""
@@ -357,20 +362,36 @@ def classify_plant(Z: Sequence[float], P: Sequence[float], Kg: float = 1.0) -> P
 
     A plant whose first zero lies above the first pole is not in the class:
 
-    >>> classify_plant([3.0], [2.0]).reason
-    'the first set must have Z_1 < P_1 (n_1 > 0)'
+    >>> c = classify_plant([3.0], [2.0])
+    >>> c.condition, c.reason.endswith("got Z_1 = 3 > P_1 = 2")
+    ('0 < n_1', True)
+
+    Each failing condition is named, with the offending values:
+
+    >>> classify_plant([1.0], [2.0], -0.5).reason
+    'condition K_g > 0 of (3.38) violated: K_g = -0.5'
+    >>> c = classify_plant([1.0, 1.5], [2.0, 3.0])
+    >>> c.condition
+    'Z_k ∈ (P_{k-1}, P_k) or Z_k ∈ (P_k, P_{k+1})'
+    >>> c.reason.split("violated ")[1]
+    'at k = 2: Z_2 = 1.5, P_1 = 2, P_2 = 3, P_3 = inf'
     """
     Z = tuple(sorted(float(z) for z in Z))
     P = tuple(sorted(float(q) for q in P))
-    bad = None
-    if Kg <= 0:
-        bad = f"K_g = {Kg:g} ≤ 0"
+    bad = cond = None
+    if not Kg > 0:
+        cond, bad = "K_g > 0", f"K_g = {Kg:g}"
     elif any(not (v > 0 and np.isfinite(v)) for v in Z + P):
-        bad = "zeros/poles must be on the imaginary axis at positive finite frequencies"
+        v = next(v for v in Z + P if not (v > 0 and np.isfinite(v)))
+        cond, bad = ("zeros ±jZ_k and poles ±jP_k on the jω-axis",
+                     f"a frequency {v:g} is not positive and finite")
     elif len(Z) != len(P):
-        bad = f"{len(Z)} zero pairs and {len(P)} pole pairs: (3.38) needs as many of each"
+        cond, bad = ("n_r zero pairs and n_r pole pairs (relative degree 2)",
+                     f"{len(Z)} zero pairs and {len(P)} pole pairs")
     elif len(set(Z + P)) != len(Z) + len(P):
-        bad = "coincident poles/zeros"
+        v = next(v for v in Z + P if (Z + P).count(v) > 1)
+        cond, bad = ("P_i < P_{i+1}, Z_i < Z_{i+1} and no Z_k = P_j",
+                     f"the frequency {v:.6g} is repeated (a coincident or cancelled pair)")
     types: list[str] = []
     if bad is None:
         Pext = (0.0,) + P + (math.inf,)
@@ -381,12 +402,18 @@ def classify_plant(Z: Sequence[float], P: Sequence[float], Kg: float = 1.0) -> P
             elif Pext[k] < z < Pext[k + 1]:
                 types.append("B")
             else:
-                bad = f"Z_{k} = {z:.6g} lies in neither (P_{k-1}, P_{k}) nor (P_{k}, P_{k+1})"
+                cond = "Z_k ∈ (P_{k-1}, P_k) or Z_k ∈ (P_k, P_{k+1})"
+                bad = (f"at k = {k}: Z_{k} = {z:.6g}, P_{k-1} = {Pext[k - 1]:.6g}, "
+                       f"P_{k} = {Pext[k]:.6g}, P_{k+1} = {Pext[k + 1]:.6g}")
                 break
     if bad is None and types and types[0] != "A":
-        bad = "the first set must have Z_1 < P_1 (n_1 > 0)"
+        cond = "0 < n_1"
+        bad = f"the first set needs Z_1 < P_1, got Z_1 = {Z[0]:.6g} > P_1 = {P[0]:.6g}"
     if bad is not None:
-        return PlantClass(float(Kg), Z, P, tuple(types), 0, (), False, bad)
+        return PlantClass(float(Kg), Z, P, tuple(types), 0, (), False,
+                          f"condition {cond} of (3.38) violated: {bad}"
+                          if not bad.startswith("at k") else
+                          f"condition {cond} of (3.38) violated {bad}", cond)
     n = []
     for k in range(1, len(types)):
         if types[k] != types[k - 1]:
@@ -466,6 +493,261 @@ def classify_beam(beam, n: int, x: float) -> PlantClass:
             raise ValueError(f"certified enclosures overlap at x = {x}: order undecided")
     return classify_plant([math.sqrt(float(b.mid())) for b in zb],
                           [math.sqrt(float(b.mid())) for b in pb], Kg)
+
+
+# base kinds whose end condition fixes w(0) (resp. w'(0)) for every mode, and tip kinds
+# fixing w(L) (resp. w'(L)); a hub's v = θx + w vanishes at 0, a translating base's slope is
+# clamped (flexsym.eigenmodes, Kinematics)
+_BASE_FIX = {0: ("clamped", "pinned", "hub"), 1: ("clamped", "sliding", "translating")}
+_TIP_FIX = {0: ("clamped", "pinned"), 1: ("clamped", "sliding")}
+
+
+def _fixed(structure, x: float, derivative: int) -> bool:
+    """φ^(derivative)(x) = 0 for every mode because an end condition fixes it."""
+    if derivative > 1:
+        return False
+    return (x == 0 and structure.base.kind in _BASE_FIX[derivative]) or \
+        (x == structure.length and structure.tip.kind in _TIP_FIX[derivative])
+
+
+def _actuator_of(structure, actuator) -> tuple[str, float]:
+    if actuator is None:
+        kind = {"hub": "torque", "translating": "base-force"}.get(structure.base.kind)
+        return (kind, 0.0) if kind else ("force", structure.length)
+    if isinstance(actuator, str):
+        if actuator == "force":
+            return "force", structure.length
+        if actuator in ("torque", "base-force"):
+            return actuator, 0.0
+        raise ValueError(f"actuator must be 'torque', 'base-force', 'force' or ('force', x), "
+                         f"got {actuator!r}")
+    try:
+        kind, x = actuator
+    except (TypeError, ValueError):
+        raise ValueError(f"actuator must be a kind or (kind, x), got {actuator!r}") from None
+    if kind != "force":
+        raise ValueError(f"only a force takes a position, got {actuator!r}")
+    return "force", structure.position(x)
+
+
+def structure_model(structure, n: int, sensors: Sequence = (("displacement", None),),
+                    actuator=None, *, modes=None):
+    """The modal model (:class:`flexsym.modal.ModalModel`) of a structure, actuator and sensors.
+
+    The first ``n`` flexible natural modes of :func:`flexsym.eigenmodes.natural_modes`
+    (certified frequencies, mass-normalised shapes) and the rigid-body modes: ω_k, modal
+    mass Σρ_jℓ_j, damping ζ_k of the structure, b_k = φ_k'(0) (hub torque), φ_k(0) (base
+    force) or φ_k(x_a) (point force), c_k = φ_k(x) (displacement, velocity) or φ_k'(x)
+    (slope).  A value an end condition fixes (φ(0) at a clamped base, …) is exactly 0.
+    For the dissertation's translating beam this is the modal form of (3.7) of [Thesis]_
+    with the exact mode shapes.
+
+    Parameters
+    ----------
+    structure : flexsym.structure.Structure
+    n : int
+        Number of flexible modes.
+    sensors : sequence of (kind, x)
+        ``"displacement"``, ``"slope"`` or ``"velocity"`` at x (None: the tip).
+    actuator : str or (str, float), optional
+        ``"torque"``, ``"base-force"``, ``"force"`` (at the tip) or ``("force", x)``;
+        default the base's own drive (hub: torque, translating: base force), else a tip
+        force.
+    modes : flexsym.eigenmodes.NaturalModes, optional
+        Precomputed modes of ``structure`` (at least ``n``).
+
+    Returns
+    -------
+    flexsym.modal.ModalModel
+
+    Examples
+    --------
+    The slewing link with the sensor at the hub side: a torque and a slope sensor at 0
+    are collocated, every residue K_k = φ_k'(0)²/m ≥ 0 (Lemma 3.1 of [Thesis]_):
+
+    >>> from flexsym.structure import preset
+    >>> G = structure_model(preset("slewing-link"), 2, [("slope", 0.0)])
+    >>> G.rigid_body_modes, bool((G.residues() >= 0).all())
+    (1, True)
+    """
+    from .eigenmodes import natural_modes
+    from .modal import Actuator, ModalModel, Sensor
+    from .structure import Structure
+
+    if not isinstance(structure, Structure):
+        raise ValueError(f"structure must be a Structure, got {type(structure).__name__}")
+    n = int(n)
+    if n < 1:
+        raise ValueError(f"n must be >= 1 flexible mode, got {n}")
+    akind, ax = _actuator_of(structure, actuator)
+    if akind == "torque" and structure.base.kind in _BASE_FIX[1]:
+        raise ValueError(f"a torque at a {structure.base.kind} base does nothing (w'(0) = 0)")
+    if akind == "base-force" and structure.base.kind in _BASE_FIX[0]:
+        raise ValueError(f"a base force at a {structure.base.kind} base does nothing (w(0) = 0)")
+    if modes is None or modes.count < n or modes.structure != structure:
+        modes = natural_modes(structure, n)
+    R = modes.rigid_body_modes
+    shapes = [modes.rigid_shape(k) for k in range(1, R + 1)] + \
+        [modes.shape(i) for i in range(1, n + 1)]
+    omega = [0.0] * R + [float(w) for w in modes.omega[:n]]
+
+    def values(x: float, derivative: int) -> list[float]:
+        if _fixed(structure, x, derivative):
+            return [0.0] * len(shapes)
+        return [float(sh(x, derivative)) for sh in shapes]
+
+    a_at, a_der = {"torque": (0.0, 1), "base-force": (0.0, 0)}.get(akind, (ax, 0))
+    b = values(a_at, a_der)
+    if not any(b):
+        raise ValueError(f"the {akind} actuator at x = {a_at:g} excites no mode")
+    sens = []
+    for k, spec in enumerate(sensors):
+        try:
+            kind, x = spec
+        except (TypeError, ValueError):
+            raise ValueError(f"sensors[{k}] must be (kind, x), got {spec!r}") from None
+        x = structure.length if x is None else structure.position(x)
+        if kind not in ("displacement", "slope", "velocity"):
+            raise ValueError(f"sensors[{k}]: kind must be displacement, slope or velocity, "
+                             f"got {kind!r}")
+        sens.append(Sensor(kind, x, values(x, 1 if kind == "slope" else 0)))
+    damping = [0.0] * R + [structure.zeta_of(i) for i in range(1, n + 1)]
+    return ModalModel(omega, Actuator(akind, a_at if akind != "force" else ax, b), sens,
+                      modal_masses=[modes.modal_mass] * len(shapes), damping=damping,
+                      name=structure.name, unit=structure.unit, length=structure.length)
+
+
+def _outside(why: str, condition: str, Kg: float = math.nan) -> PlantClass:
+    return PlantClass(Kg, (), (), (), 0, (), False,
+                      f"condition {condition} of (3.38) violated: {why}", condition)
+
+
+def class_plant(model, sensor: int = 0, *, ignore_damping: bool = False) -> PlantClass:
+    """The plant (3.38) of [Thesis]_ of a modal model: K_g, Z_k, P_k and the class, certified.
+
+    The transfer function Σ K_k/(s² + ω_k²) from the actuator to ``sensor`` of a
+    :class:`flexsym.modal.ModalModel` (any structure, :func:`structure_model`; or imported
+    modal data).  Its zeros are certified (:meth:`flexsym.modal.ModalModel.zeros`) and
+    the order of zeros and poles decided on the enclosures.  When the plant is outside
+    the class, ``condition`` names the condition of (3.38) that fails and ``reason`` gives
+    the offending value: no double pole at the origin (no rigid-body mode), damping (the
+    poles of (3.38) lie on the jω-axis), a zero at s = 0 (velocity sensor), a mode the
+    sensor or actuator does not see (K_k = 0: a cancelled pole-zero pair), a degree drop
+    (ΣK_k = 0: relative degree > 2), zeros off the jω-axis (non-minimum-phase or
+    complex), K_g ≤ 0, or the interlacing conditions (:func:`classify_plant`).
+
+    Parameters
+    ----------
+    model : flexsym.modal.ModalModel
+    sensor : int
+        Index of the sensor.
+    ignore_damping : bool
+        Classify the undamped plant of a damped model (the dissertation's beam is undamped).
+
+    Returns
+    -------
+    PlantClass
+
+    Examples
+    --------
+    The dissertation's beam as a structure (translating base, free tip), three modes,
+    displacement sensor at 0.8 ft: the class of :func:`classify_beam`, found from the
+    exact mode shapes:
+
+    >>> from flexsym.structure import End, Segment, Structure
+    >>> from flexsym.thesis import beam_3ft
+    >>> b = beam_3ft()
+    >>> st = Structure([Segment(b.length, b.EI, b.rho)], End("translating"), End("free"))
+    >>> pc = class_plant(structure_model(st, 3, [("displacement", 0.8)]))
+    >>> pc.in_class, pc.n, pc.n == classify_beam(b, 3, 0.8).n
+    (True, (2, 3), True)
+
+    A cantilever has no rigid-body mode, hence no double pole at the origin:
+
+    >>> c = class_plant(structure_model(Structure([Segment(1.0, 1.0, 1.0)], End("clamped"),
+    ...                                           End("free")), 2, [("displacement", 1.0)]))
+    >>> c.condition
+    'double pole s² at the origin (rigid-body mode)'
+    """
+    from .modal import ModalModel
+
+    if not isinstance(model, ModalModel):
+        raise ValueError(f"model must be a flexsym ModalModel, got {type(model).__name__}")
+    k = model._sensor_index(sensor)
+    flex = model.frequencies > 0
+    if model.rigid_body_modes == 0:
+        return _outside("the model has no rigid-body mode (ω = 0)",
+                        "double pole s² at the origin (rigid-body mode)")
+    if not ignore_damping and np.any(model.damping[flex] > 0):
+        i = int(np.flatnonzero(flex & (model.damping > 0))[0])
+        return _outside(f"damping[{i}] = {model.damping[i]:g} > 0 moves the poles off the axis "
+                        "(ignore_damping=True classifies the undamped plant)",
+                        "poles ±jP_k on the jω-axis")
+    if model.sensors[k].kind == "velocity":
+        return _outside("a velocity sensor adds a zero at s = 0 (use a displacement sensor)",
+                        "no zero at s = 0")
+    K = model.residues(k)
+    if float(np.sum(K[~flex])) == 0.0:
+        return _outside("the rigid-body residue is 0 (the sensor does not see the rigid body)",
+                        "double pole s² at the origin (rigid-body mode)")
+    zs = model.zeros(k)
+    Kg = float(zs.leading.mid())
+    if zs.cancelled:
+        return _outside(f"K_k = 0 at ω = {zs.cancelled[0]:.6g} (a node of the actuator or "
+                        "sensor): a cancelled pole-zero pair", "no Z_k = P_j", Kg)
+    if zs.degree_drop:
+        return _outside(f"ΣK_k = 0: the numerator lost {zs.degree_drop} degree(s) in s²",
+                        "n_r zero pairs and n_r pole pairs (relative degree 2)", Kg)
+    kinds = zs.kinds()
+    if kinds.get("imaginary-axis", 0) != len(zs.zeros):
+        return _outside(f"zeros off the axis: {kinds}", "zeros ±jZ_k on the jω-axis", Kg)
+    if not zs.leading > 0:
+        return _outside(f"K_g = ΣK_k = {Kg:.6g} (negate the sensor or use positive feedback)",
+                        "K_g > 0", Kg)
+    import flint
+
+    zb = sorted((-z.lam.real for z in zs.zeros), key=lambda a: float(a.mid()))
+    pb = sorted(flint.arb(float(w)) ** 2 for w in model.frequencies[flex])
+    allb = sorted(zb + pb, key=lambda a: float(a.mid()))
+    for u, v in zip(allb, allb[1:]):
+        if not (u < v):
+            raise ValueError(f"certified enclosures of a zero and a pole overlap near "
+                             f"{math.sqrt(float(u.mid())):.6g}: their order is undecided")
+    return classify_plant([math.sqrt(float(b.mid())) for b in zb],
+                          [float(w) for w in sorted(model.frequencies[flex])], Kg)
+
+
+def plant_from_structure(structure, n: int, x: float | None = None, *,
+                         sensor: str = "displacement", actuator=None) -> PlantClass:
+    """:func:`class_plant` of :func:`structure_model` with one sensor at x (None: the tip).
+
+    Parameters
+    ----------
+    structure : flexsym.structure.Structure
+    n : int
+        Number of flexible modes.
+    x : float, optional
+        Sensor position (default: the tip).
+    sensor : str
+        Its kind.
+    actuator : str or (str, float), optional
+        See :func:`structure_model`.
+
+    Returns
+    -------
+    PlantClass
+
+    Examples
+    --------
+    The free-free boom with a force at one end and the sensor beside it: collocated, one
+    interlacing set (Lemma 3.1 of [Thesis]_), so a real lead suffices:
+
+    >>> from flexsym.structure import preset
+    >>> pc = plant_from_structure(preset("free-free"), 3, 0.0, actuator=("force", 0.0))
+    >>> pc.in_class, pc.r
+    (True, 1)
+    """
+    return class_plant(structure_model(structure, n, [(sensor, x)], actuator))
 
 
 # --------------------------------------------------------------------------
@@ -752,7 +1034,7 @@ def _margins(pc: PlantClass, H: GeneralizedLeadLag) -> float:
     return min(m)
 
 
-def design_leadlag(pc: PlantClass, evaluation=None, *, objective: str = "min_damping",
+def design_leadlag(pc, evaluation=None, *, objective: str = "min_damping",
                    K_range: tuple = (1e-2, 1e8), restarts: int = 6, seed: int = 0) -> DesignResult:
     """Design procedure of §3.3.3 of [Thesis]_, steps 1–4, automated.
 
@@ -771,8 +1053,10 @@ def design_leadlag(pc: PlantClass, evaluation=None, *, objective: str = "min_dam
 
     Parameters
     ----------
-    pc : PlantClass
-        A plant of class (3.38) (``pc.in_class``; otherwise ValueError).
+    pc : PlantClass or flexsym.modal.ModalModel
+        A plant of class (3.38) (``pc.in_class``), or a modal model of any structure
+        (:func:`structure_model`; its first sensor), classified by :func:`class_plant`.
+        Outside the class: ValueError naming the violated condition of (3.38).
     evaluation : python-control system, optional
         The plant the gain is chosen on and the closed loop is checked with
         (e.g. a model with more modes); default ``pc.tf()``.
@@ -822,11 +1106,30 @@ def design_leadlag(pc: PlantClass, evaluation=None, *, objective: str = "min_dam
     >>> from flexsym.rootlocus import k_stability
     >>> all(s.k_stabilizable for s in k_stability(pc.open_loop(res.H), compute_K0=False))
     True
+
+    Any structure: a hub-driven slewing link with the slope sensor at the hub (collocated,
+    one set, a real lead); a tip sensor is outside the class, and the error names the
+    condition:
+
+    >>> from flexsym.structure import preset
+    >>> link = structure_model(preset("slewing-link"), 2, [("slope", 0.0)])
+    >>> design_leadlag(link, K_range=(1e-2, 1e3), restarts=1).stable
+    True
+    >>> design_leadlag(structure_model(preset("slewing-link"), 2, [("displacement", 1.0)]))
+    Traceback (most recent call last):
+    ...
+    ValueError: plant outside class (3.38): condition zeros ±jZ_k on the jω-axis of (3.38) ...
     """
     import scipy.optimize
 
+    from .modal import ModalModel
+
     if objective != "min_damping":
         raise ValueError(f"unknown objective {objective!r}; only 'min_damping'")
+    if isinstance(pc, ModalModel):
+        pc = class_plant(pc)
+    if not isinstance(pc, PlantClass):
+        raise ValueError(f"pc must be a PlantClass or a ModalModel, got {type(pc).__name__}")
     if not pc.in_class:
         raise ValueError(f"plant outside class (3.38): {pc.reason}")
     G = evaluation if evaluation is not None else pc.tf()
