@@ -47,6 +47,14 @@ __all__ = [
     "optimal_sensor_placement",
     "beam_placement_problem",
     "derive_theorem_4_2",
+    "SENSOR_KINDS",
+    "PlacementProblem",
+    "placement_problem",
+    "index_gradient",
+    "CertifiedPlacement",
+    "certified_placement",
+    "ClosedLoopStability",
+    "closed_loop_stability",
 ]
 
 
@@ -826,6 +834,734 @@ def beam_placement_problem(model, sensors: Sequence[str]):
         return Cm
 
     return A, B, C_of_S, [(0.0, Lb)] * len(sensors)
+
+
+# --------------------------------------------------------------------------
+# any structure, any sensors: the problem, J and its gradient, certified search
+# --------------------------------------------------------------------------
+
+_KIND_ALIASES = {"position": "displacement", "rate": "velocity"}
+SENSOR_KINDS = ("displacement", "slope", "velocity")
+"""Sensor kinds of :func:`placement_problem` ("position" and "rate" are aliases of
+displacement and velocity, the names of §4.2 of [Thesis]_)."""
+
+
+@dataclass(frozen=True, eq=False)
+class PlacementProblem:
+    """A sensor-placement problem (4.7) of [Thesis]_: (A, B), sensor kinds, C(S), Ω.
+
+    Built by :func:`placement_problem`.  ``column(k, x, d)`` is the d-th derivative in x
+    of the k-th sensor's output row c_k(x) (float64); ``column_ball(k, lo, hi, d, prec)``
+    a list of python-flint balls enclosing it for every x in [lo, hi] (the certified mode
+    shapes of :mod:`flexsym.eigenmodes` on an interval).  ``zero_ends[k]`` lists the ends
+    where c_k vanishes for every mode (an end condition), ``rebuild(n)`` the same problem
+    with n flexible modes (the evaluation model).
+    """
+
+    A: np.ndarray
+    B: np.ndarray
+    kinds: tuple
+    bounds: tuple
+    column: Callable
+    column_ball: Callable
+    zero_ends: tuple
+    rebuild: Callable
+    n_modes: int
+    name: str = "placement problem"
+    unit: str = "m"
+
+    @property
+    def m(self) -> int:
+        """Number of sensors."""
+        return len(self.kinds)
+
+    def C(self, S: Sequence[float]) -> np.ndarray:
+        """The output matrix C(S), one row per sensor."""
+        S = self._positions(S)
+        return np.array([self.column(k, x, 0) for k, x in enumerate(S)])
+
+    def dC(self, S: Sequence[float]) -> np.ndarray:
+        """Row k: dc_k/dx_k at x_k (the derivative of C(S) in the k-th position)."""
+        S = self._positions(S)
+        return np.array([self.column(k, x, 1) for k, x in enumerate(S)])
+
+    def _positions(self, S) -> tuple:
+        S = tuple(float(v) for v in np.atleast_1d(np.asarray(S, dtype=float)))
+        if len(S) != self.m:
+            raise ValueError(f"{self.m} sensor positions expected, got {len(S)}")
+        for (lo, hi), x in zip(self.bounds, S):
+            if not lo <= x <= hi:
+                raise ValueError(f"sensor position {x!r} outside [{lo}, {hi}]")
+        return S
+
+
+def _kinds(kinds) -> tuple:
+    if isinstance(kinds, str):
+        kinds = (kinds,)
+    out = tuple(_KIND_ALIASES.get(k, k) for k in kinds)
+    if not out or any(k not in SENSOR_KINDS for k in out):
+        raise ValueError(f"sensor kinds must be among {', '.join(SENSOR_KINDS)} (or position, "
+                         f"rate), got {tuple(kinds)!r}")
+    return out
+
+
+def _interval(lo: float, hi: float):
+    import flint
+
+    return flint.arb(lo).union(flint.arb(hi)) if hi > lo else flint.arb(lo)
+
+
+def placement_problem(source, kinds: Sequence[str], *, modes: int = 1,
+                      actuator=None) -> PlacementProblem:
+    """The placement problem (4.7) of [Thesis]_ for a beam model or any structure.
+
+    Parameters
+    ----------
+    source : flexsym.model.BeamModel or flexsym.structure.Structure
+        A :class:`~flexsym.model.BeamModel` (the dissertation's assumed-modes model (2.26),
+        the coordinates of :func:`beam_placement_problem`; ``modes`` is ignored), or a
+        :class:`~flexsym.structure.Structure` (the modal state space of
+        :meth:`flexsym.modal.ModalModel.state_space` built on its first ``modes`` flexible
+        natural modes and its rigid-body modes, :func:`flexsym.leadlag.structure_model`).
+    kinds : sequence of str
+        One per sensor: ``"displacement"`` (``"position"``), ``"slope"``, ``"velocity"``
+        (``"rate"``).
+    modes : int
+        Flexible modes of a structure's model.
+    actuator : str or (str, float), optional
+        A structure's actuator (:func:`flexsym.leadlag.structure_model`).
+
+    Returns
+    -------
+    PlacementProblem
+
+    Examples
+    --------
+    For a BeamModel the problem reproduces :func:`beam_placement_problem`; for a
+    structure, C(S) is the output matrix of the structure's modal model with the
+    sensors at S:
+
+    >>> from flexsym.model import Beam, BeamModel
+    >>> m = BeamModel(Beam(1.0, 1.0, 1.0), 1)
+    >>> p = placement_problem(m, ["position", "rate"])
+    >>> A, B, C_of_S, _ = beam_placement_problem(m, ["position", "rate"])
+    >>> bool(np.array_equal(p.A, A)), bool(np.allclose(p.C([0.7, 0.3]), C_of_S([0.7, 0.3])))
+    (True, True)
+    >>> from flexsym.leadlag import structure_model
+    >>> from flexsym.structure import preset
+    >>> q = placement_problem(preset("slewing-link"), ["slope", "velocity"], modes=2)
+    >>> G = structure_model(preset("slewing-link"), 2, [("slope", 0.4), ("velocity", 0.9)])
+    >>> bool(np.allclose(q.C([0.4, 0.9]), np.asarray(G.state_space().C), atol=1e-14))
+    True
+    """
+    from .model import BeamModel
+    from .structure import Structure
+
+    kinds = _kinds(kinds)
+    if isinstance(source, BeamModel):
+        return _beam_problem(source, kinds)
+    if isinstance(source, Structure):
+        return _structure_problem(source, kinds, int(modes), actuator)
+    raise ValueError(f"source must be a BeamModel or a Structure, got {type(source).__name__}")
+
+
+def _beam_problem(model, kinds) -> PlacementProblem:
+    from .eigenmodes import natural_modes
+    from .model import BeamModel
+    from .structure import End, Segment, Structure
+
+    beam = model.beam
+    G = model.state_space([0.0])
+    A, B = np.asarray(G.A), np.asarray(G.B)
+    _, V = model.modal_basis()
+    N, n = 2 * V.shape[1], model.n_modes
+    # the assumed modes (2.17) are the clamped-free shapes: certified by natural_modes
+    cant = Structure((Segment(beam.length, 1.0, 1.0),), End("clamped"), End("free"))
+    nm = natural_modes(cant, n)
+    shapes = [nm.shape(i) for i in range(1, n + 1)]
+    # v = z + Σ φ_i q_i (3.5); slope v' = Σ φ_i' q_i
+
+    def row(kind, vals):
+        out = np.zeros(N)
+        out[slice(1, None, 2) if kind == "velocity" else slice(0, None, 2)] = vals @ V
+        return out
+
+    def column(k, x, d):
+        kind = kinds[k]
+        dd = d + (1 if kind == "slope" else 0)
+        if dd == 0:
+            vals = model.output_matrix([x])[0]
+        else:
+            vals = np.r_[0.0, [float(sh(x, dd)) for sh in shapes]]
+        return row(kind, vals)
+
+    Vb = [[float(v) for v in r] for r in V]
+
+    def column_ball(k, lo, hi, d, prec):
+        import flint
+
+        kind = kinds[k]
+        dd = d + (1 if kind == "slope" else 0)
+        if dd > 3:
+            raise ValueError("derivative order above 3")
+        with flint.ctx.workprec(prec):
+            X = _interval(lo, hi)
+            vals = [flint.arb(1 if dd == 0 else 0)] + [sh.ball(X, dd, prec) for sh in shapes]
+            mod = [sum((vals[j] * Vb[j][c] for j in range(len(vals))), flint.arb(0))
+                   for c in range(len(Vb[0]))]
+            out = [flint.arb(0)] * N
+            for c, v in enumerate(mod):
+                out[2 * c + (1 if kind == "velocity" else 0)] = v
+        return out
+
+    return PlacementProblem(A=A, B=B, kinds=kinds, bounds=((0.0, beam.length),) * len(kinds),
+                            column=column, column_ball=column_ball,
+                            zero_ends=((),) * len(kinds),
+                            rebuild=lambda nn: _beam_problem(BeamModel(beam, nn), kinds),
+                            n_modes=n, name=beam.name, unit=beam.unit)
+
+
+def _structure_problem(structure, kinds, n, actuator) -> PlacementProblem:
+    from .eigenmodes import natural_modes
+    from .leadlag import _fixed, structure_model
+
+    if n < 1:
+        raise ValueError(f"modes must be >= 1, got {n}")
+    nm = natural_modes(structure, n)
+    model = structure_model(structure, n, [(k, 0.5 * structure.length) for k in kinds],
+                            actuator, modes=nm)
+    ss = model.state_space()
+    A, B = np.asarray(ss.A), np.asarray(ss.B)
+    R = nm.rigid_body_modes
+    shapes = [nm.rigid_shape(k) for k in range(1, R + 1)] + [nm.shape(i) for i in range(1, n + 1)]
+    omega = [0.0] * R + [float(w) for w in nm.omega[:n]]
+    N = 2 * len(shapes)
+    Lx = structure.length
+    multi = len(nm._problem.structure.segments) > 1
+
+    def column(k, x, d):
+        kind = kinds[k]
+        dd = d + (1 if kind == "slope" else 0)
+        out = np.zeros(N)
+        for j, (sh, w) in enumerate(zip(shapes, omega)):
+            v = 0.0 if (d == 0 and _fixed(structure, x, dd)) else float(sh(x, dd))
+            if kind == "velocity":
+                out[2 * j + 1] = v
+            else:
+                out[2 * j] = v / w if w > 0 else v
+        return out
+
+    def column_ball(k, lo, hi, d, prec):
+        import flint
+
+        if multi:
+            raise ValueError("certified placement needs a uniform structure (interval mode "
+                             "shapes across the joints of segments are not implemented)")
+        kind = kinds[k]
+        dd = d + (1 if kind == "slope" else 0)
+        if dd > 3:
+            raise ValueError("derivative order above 3")
+        with flint.ctx.workprec(prec):
+            X = _interval(lo, hi)
+            out = [flint.arb(0)] * N
+            for j, (sh, w) in enumerate(zip(shapes, omega)):
+                v = sh.ball(X, dd, prec)
+                if kind == "velocity":
+                    out[2 * j + 1] = v
+                else:
+                    out[2 * j] = v / w if w > 0 else v
+        return out
+
+    zero = []
+    for kind in kinds:
+        dd = 1 if kind == "slope" else 0
+        zero.append(tuple(e for e in (0.0, Lx) if _fixed(structure, e, dd)))
+    return PlacementProblem(A=A, B=B, kinds=kinds, bounds=((0.0, Lx),) * len(kinds),
+                            column=column, column_ball=column_ball, zero_ends=tuple(zero),
+                            rebuild=lambda nn: _structure_problem(structure, kinds, nn, actuator),
+                            n_modes=n, name=structure.name, unit=structure.unit)
+
+
+def index_gradient(A, C, dC, lams, Q) -> tuple[float, np.ndarray]:
+    """J* of (4.6) of [Thesis]_ and its gradient in the sensor positions.
+
+    J_i = min_u ‖G_i u − q_i‖² with G_i = Ψ_i Cᵗ; the k-th column of G_i depends on x_k
+    only, so, with y_i = argmin and r_i = q_i − G_i y_i the residual,
+
+        ∂J_i/∂x_k = −2 Re( conj(y_{ik}) (Ψ_i c_k'(x_k))ᴴ r_i )
+
+    (differentiate J_i = ‖q_i‖² − b_iᴴ M_i⁻¹ b_i, b = Gᴴq, M = GᴴG: the terms in dM and
+    db combine into the residual).
+
+    Parameters
+    ----------
+    A : (n, n) array_like
+        State matrix.
+    C : (m, n) array_like
+        Output matrix C(S).
+    dC : (m, n) array_like
+        Row k: dc_k/dx_k (:meth:`PlacementProblem.dC`).
+    lams : sequence of complex
+        Observer eigenvalues.
+    Q : (n, n) array_like
+        Targets.
+
+    Returns
+    -------
+    (float, numpy.ndarray)
+        J* and its gradient (m,).
+
+    Examples
+    --------
+    Against central differences on a beam problem:
+
+    >>> from flexsym.model import Beam, BeamModel
+    >>> p = placement_problem(BeamModel(Beam(1.0, 1.0, 1.0), 1), ["position", "rate"])
+    >>> lams, S = [-1, -2, -1 + 2j, -1 - 2j], np.array([0.6, 0.3])
+    >>> Q = orthonormal_targets(initial_eigenvectors(p.A, p.C(S), lams)[0], lams)
+    >>> J, g = index_gradient(p.A, p.C(S), p.dC(S), lams, Q)
+    >>> h = 1e-6
+    >>> fd = [(optimal_eigenvectors(p.A, p.C(S + h * e), lams, Q)[2]
+    ...        - optimal_eigenvectors(p.A, p.C(S - h * e), lams, Q)[2]) / (2 * h)
+    ...       for e in np.eye(2)]
+    >>> bool(np.allclose(g, fd, rtol=1e-6, atol=1e-8))
+    True
+    """
+    A = _square(A, "A")
+    C = np.atleast_2d(np.asarray(C, float))
+    dC = np.atleast_2d(np.asarray(dC, float))
+    lams = _eigs(lams, A.shape[0])
+    Q = np.asarray(Q, dtype=complex)
+    n = A.shape[0]
+    J, grad = 0.0, np.zeros(C.shape[0])
+    for i, lam in enumerate(lams):
+        M = lam * np.eye(n) - A.T
+        G = np.linalg.solve(M, C.T.astype(complex))
+        dG = np.linalg.solve(M, dC.T.astype(complex))
+        y, *_ = np.linalg.lstsq(G, Q[:, i], rcond=None)
+        r = Q[:, i] - G @ y
+        J += float(np.vdot(r, r).real)
+        grad += -2 * (np.conj(y) * (dG.conj().T @ r)).real
+    if not (np.isfinite(J) and np.isfinite(grad).all()):
+        raise ValueError("J* or its gradient is not finite (C(S) rank-deficient?)")
+    return J, grad
+
+
+@dataclass(frozen=True)
+class CertifiedPlacement:
+    """Result of :func:`certified_placement`.
+
+    ``lower_bound`` is proved: J*(S) ≥ lower_bound for every S ∈ Ω (interval
+    branch-and-bound); ``upper_bound`` is a certified upper end of J*(S_best), so the
+    global minimum lies in [lower_bound, upper_bound].  ``box`` is the hull of the
+    ``candidates`` (boxes not excluded, each with its lower bound), which contain every
+    global minimiser.  ``converged``: upper − lower ≤ the tolerance.
+    """
+
+    S_best: tuple
+    J_best: float
+    upper_bound: float
+    lower_bound: float
+    box: tuple
+    candidates: tuple
+    boxes: int
+    converged: bool
+    Q: np.ndarray
+    lams: np.ndarray
+
+    @property
+    def gap(self) -> float:
+        """upper_bound − lower_bound."""
+        return self.upper_bound - self.lower_bound
+
+
+class _BoxBounds:
+    """Ball evaluation of J* (4.6) over boxes of sensor positions (certified_placement)."""
+
+    def __init__(self, problem: PlacementProblem, lams, Q, prec: int) -> None:
+        import flint
+
+        self.p, self.prec = problem, prec
+        self.cache: dict = {}
+        n = problem.A.shape[0]
+        with flint.ctx.workprec(prec):
+            At = flint.acb_mat([[flint.acb(float(v)) for v in r] for r in problem.A.T])
+            self.psi, self.q, self.qq = [], [], []
+            for i, lam in enumerate(lams):
+                Mi = flint.acb_mat(n, n, [flint.acb(complex(lam)) if r == c else 0
+                                          for r in range(n) for c in range(n)]) - At
+                try:
+                    self.psi.append(Mi.inv())
+                except ZeroDivisionError:
+                    raise ValueError(f"λ = {lam} is (numerically) an eigenvalue of A") from None
+                q = flint.acb_mat(n, 1, [flint.acb(complex(v)) for v in Q[:, i]])
+                self.q.append(q)
+                self.qq.append((q.conjugate().transpose() * q)[0, 0].real)
+
+    def col(self, k, lo, hi, d):
+        key = (self.p.kinds[k], lo, hi, d)   # the column depends on the kind only
+        if key not in self.cache:
+            kk = self.p.kinds.index(self.p.kinds[k])
+            self.cache[key] = self.p.column_ball(kk, lo, hi, d, self.prec)
+        return self.cache[key]
+
+    def _columns(self, box):
+        """Columns spanning a space that holds range C(S)ᵗ for every S in the box.
+
+        Near a coincidence of same-kind sensors or an end where the output vanishes,
+        the Newton divided differences c[x_1, x_2] ∈ hull c'(…), c[x_1, x_2, x_3] ∈
+        hull c''(…)/2 (mean value theorem, componentwise) replace the nearly dependent
+        columns: the same span for distinct points, a larger one at coincidences, so the
+        distance of q_i to it stays a lower bound of J_i.  Returns (columns, plain)."""
+        import flint
+
+        m = self.p.m
+        cols: list = [None] * m
+        plain = True
+        used = [False] * m
+        for k in range(m):
+            if used[k]:
+                continue
+            lo, hi = box[k]
+            w = max(hi - lo, 1e-300)
+            group = [k]
+            for l_ in range(k + 1, m):
+                if (not used[l_] and self.p.kinds[l_] == self.p.kinds[k]
+                        and box[l_][0] - box[group[-1]][1] <= w):
+                    group.append(l_)
+            ends = [e for e in self.p.zero_ends[k] if min(abs(e - lo), abs(e - hi)) <= w
+                    or lo <= e <= hi]
+            nodes_lo = min([box[g][0] for g in group] + ends)
+            nodes_hi = max([box[g][1] for g in group] + ends)
+            off = 1 if ends else 0
+            if len(group) == 1 and not ends:
+                cols[k] = self.col(k, lo, hi, 0)
+                used[k] = True
+                continue
+            plain = False
+            for j, g in enumerate(group):
+                order = j + off
+                used[g] = True
+                if order == 0:
+                    cols[g] = self.col(g, box[g][0], box[g][1], 0)
+                    continue
+                try:
+                    c = self.col(g, nodes_lo, nodes_hi, order)
+                except ValueError:
+                    cols[g] = self.col(g, box[g][0], box[g][1], 0)
+                    continue
+                fac = math.factorial(order)
+                cols[g] = [v / fac for v in c] if fac > 1 else c
+        with flint.ctx.workprec(self.prec):
+            return [[flint.acb(v) for v in c] for c in cols], plain
+
+    def _solve(self, i, cols):
+        import flint
+
+        n, m = len(cols[0]), len(cols)
+        Ct = flint.acb_mat(n, m, [cols[k][r] for r in range(n) for k in range(m)])
+        G = self.psi[i] * Ct
+        GH = G.conjugate().transpose()
+        b = GH * self.q[i]
+        y = (GH * G).solve(b)
+        Ji = self.qq[i] - (b.conjugate().transpose() * y)[0, 0].real
+        return Ji, G, y
+
+    def point(self, S):
+        """Ball of J*(S) at a point."""
+        import flint
+
+        with flint.ctx.workprec(self.prec):
+            cols = [[flint.acb(v) for v in self.col(k, x, x, 0)] for k, x in enumerate(S)]
+            return sum((self._solve(i, cols)[0] for i in range(len(self.psi))), flint.arb(0))
+
+    def lower(self, box) -> float:
+        """A proved lower bound of J* over the box (natural and mean-value forms)."""
+        import flint
+
+        with flint.ctx.workprec(self.prec):
+            cols, plain = self._columns(box)
+            nat = flint.arb(0)
+            parts = []
+            for i in range(len(self.psi)):
+                try:
+                    Ji, G, y = self._solve(i, cols)
+                except ZeroDivisionError:
+                    parts = None
+                    continue  # M_i not certifiably invertible on the box: J_i ≥ 0 only
+                if Ji.lower() > 0:
+                    nat += Ji.lower()
+                if parts is not None:
+                    parts.append((Ji, G, y))
+            best = max(_down(nat), 0.0)
+            if not plain or parts is None:
+                return best
+            # mean-value form: J(X) ⊆ J(c) + Σ_k ∂_k J(X) (X_k − c_k)
+            c = [0.5 * (lo + hi) for lo, hi in box]
+            try:
+                Jc = self.point(c)
+            except ZeroDivisionError:
+                return best
+            dcols = [[flint.acb(v) for v in self.col(k, lo, hi, 1)]
+                     for k, (lo, hi) in enumerate(box)]
+            mv = Jc
+            for k, (lo, hi) in enumerate(box):
+                gk = flint.arb(0)
+                for i, (Ji, G, y) in enumerate(parts):
+                    n = G.nrows()
+                    r = self.q[i] - G * y
+                    dg = self.psi[i] * flint.acb_mat(n, 1, dcols[k])
+                    gk += -2 * (y[k, 0].conjugate() * (dg.conjugate().transpose() * r)[0, 0]).real
+                mv += gk * (_interval(lo, hi) - c[k])
+            return max(best, _down(mv))
+
+
+def _down(a) -> float:
+    """A float64 number ≤ every point of the ball ``a``."""
+    import flint
+
+    lo = a.lower()
+    f = float(lo)
+    if flint.arb(f) > lo:
+        f = float(np.nextafter(f, -np.inf))
+    return f
+
+
+def _up(a) -> float:
+    """A float64 number ≥ every point of the ball ``a``."""
+    import flint
+
+    hi = a.upper()
+    f = float(hi)
+    if flint.arb(f) < hi:
+        f = float(np.nextafter(f, np.inf))
+    return f
+
+
+def certified_placement(problem: PlacementProblem, lams: Sequence[complex], Q, *,
+                        tol: float = 1e-6, max_boxes: int = 20000, min_width: float = 1e-9,
+                        prec: int = 64, starts: int = 7,
+                        progress: Callable[[int, int], None] | None = None) -> CertifiedPlacement:
+    """Certified global minimum of J*(S) (4.6)–(4.7) of [Thesis]_ over Ω, for 1–3 sensors.
+
+    Interval branch-and-bound: every box of positions gets a *proved* lower bound of J*
+    from python-flint ball arithmetic — the certified mode shapes on the interval
+    (:meth:`flexsym.eigenmodes.ModeShape.ball`), Ψ_i = (λ_iI − Aᵗ)⁻¹ enclosed, and J_i =
+    ‖q_i‖² − b_iᴴ M_i⁻¹ b_i (4.6) with b = Gᴴq, M = GᴴG evaluated on the boxes (the
+    natural form), improved by the mean-value form J(c) + ∇J(X)·(X − c) with the gradient
+    of :func:`index_gradient` enclosed on the box.  Near a coincidence of two sensors of
+    one kind, or an end where the output vanishes, divided differences keep M invertible
+    (see ``_BoxBounds._columns``).  Sensors of one kind are interchangeable, so only
+    x_k ≤ x_l is searched for them.  Upper bounds: float64 multistart L-BFGS-B with the
+    exact gradient, then J* at the best point in ball arithmetic.  A box is discarded when
+    its lower bound exceeds the best upper bound; the search ends when the smallest lower
+    bound is within ``tol`` of it (``converged``), or after ``max_boxes`` boxes.
+
+    Parameters
+    ----------
+    problem : PlacementProblem
+    lams : sequence of complex
+        Observer eigenvalues (distinct, closed under conjugation).
+    Q : (n, n) array_like
+        The targets (step 3 of §4.1.3), taken as exact float64 numbers.
+    tol : float
+        Absolute gap upper − lower at which the search stops.
+    max_boxes : int
+        Largest number of boxes bounded.
+    min_width : float
+        Boxes narrower than this (in every coordinate) are not split further; they stay
+        candidates with their bound.
+    prec : int
+        Working precision of the balls, bits.
+    starts : int
+        Grid points per coordinate for the float64 local starts.
+    progress : callable, optional
+        ``progress(k, max_boxes)`` as boxes are bounded.
+
+    Returns
+    -------
+    CertifiedPlacement
+
+    Notes
+    -----
+    What is proved is about J* of the given data: A, B, λ_i, Q and the modal scalings as
+    the float64 numbers the design uses, the mode shapes exact (certified enclosures).
+
+    Examples
+    --------
+    One displacement sensor on a beam with one flexible mode: the proved lower bound is
+    below J* on a dense grid, and the certified upper bound is attained at S_best:
+
+    >>> from flexsym.model import Beam, BeamModel
+    >>> p = placement_problem(BeamModel(Beam(1.0, 1.0, 1.0), 1), ["position"])
+    >>> lams = [-1, -2, -1 + 2j, -1 - 2j]
+    >>> Q = orthonormal_targets(initial_eigenvectors(p.A, p.C([0.5]), lams)[0], lams)
+    >>> r = certified_placement(p, lams, Q, tol=1e-6)
+    >>> grid = [optimal_eigenvectors(p.A, p.C([x]), lams, Q)[2] for x in np.linspace(0, 1, 201)]
+    >>> r.converged, bool(r.lower_bound <= min(grid)), r.lower_bound <= r.J_best <= r.upper_bound
+    (True, True, True)
+    """
+    import heapq
+    import itertools
+
+    import scipy.optimize
+
+    if not isinstance(problem, PlacementProblem):
+        raise ValueError(f"problem must be a PlacementProblem, got {type(problem).__name__}")
+    m = problem.m
+    if not 1 <= m <= 3:
+        raise ValueError(f"certified_placement handles 1 to 3 sensors, got {m}")
+    A = problem.A
+    lams = _eigs(lams, A.shape[0])
+    Q = np.asarray(Q, dtype=complex)
+    if Q.shape != A.shape:
+        raise ValueError(f"Q must be {A.shape[0]}×{A.shape[0]}, got {Q.shape}")
+    if not (tol > 0 and max_boxes >= 1 and min_width > 0):
+        raise ValueError("tol and min_width must be > 0, max_boxes >= 1")
+    bounds = [tuple(map(float, b)) for b in problem.bounds]
+    same = [(k, l_) for k in range(m) for l_ in range(k + 1, m)
+            if problem.kinds[k] == problem.kinds[l_]]
+
+    def ordered(S):
+        return all(S[k] <= S[l_] for k, l_ in same)
+
+    def fg(S):
+        try:
+            return index_gradient(A, problem.C(S), problem.dC(S), lams, Q)
+        except (ValueError, np.linalg.LinAlgError):
+            return math.inf, np.zeros(m)
+
+    # upper bound: multistart local search with the exact gradient
+    axes = [np.linspace(lo, hi, max(2, starts)) for lo, hi in bounds]
+    pts = [S for S in itertools.product(*axes) if ordered(S)]
+    vals = sorted((fg(S)[0], S) for S in pts)
+    best_S, best_f = vals[0][1], vals[0][0]
+    for f0, S0 in vals[:max(3, 2 * m)]:
+        r = scipy.optimize.minimize(fg, S0, jac=True, method="L-BFGS-B", bounds=bounds)
+        S = tuple(np.sort(r.x) if len(same) == m * (m - 1) // 2 and m > 1 else r.x)
+        f = fg(S)[0]
+        if f < best_f:
+            best_S, best_f = tuple(float(v) for v in S), f
+    bb = _BoxBounds(problem, lams, Q, prec)
+    UB = _up(bb.point(best_S))
+    counter = itertools.count()
+    root = tuple(bounds)
+    heap = [(bb.lower(root), next(counter), root)]
+    final: list = []
+    done = 0
+    while heap and done < max_boxes:
+        lb, _, box = heapq.heappop(heap)
+        if lb > UB:
+            continue
+        if UB - lb <= tol:
+            heapq.heappush(heap, (lb, next(counter), box))
+            break
+        widths = [(hi - lo) / max(b[1] - b[0], 1e-300) for (lo, hi), b in zip(box, bounds)]
+        k = int(np.argmax(widths))
+        if box[k][1] - box[k][0] <= min_width:
+            final.append((lb, box))
+            continue
+        mid = 0.5 * (box[k][0] + box[k][1])
+        for half in ((box[k][0], mid), (mid, box[k][1])):
+            child = box[:k] + (half,) + box[k + 1:]
+            if any(child[a][0] > child[b][1] for a, b in same):
+                continue  # x_a > x_b everywhere: the mirror box is searched
+            c = tuple(0.5 * (lo + hi) for lo, hi in child)
+            fc = fg(c)[0] if ordered(c) else math.inf
+            if fc < best_f:
+                ub = _up(bb.point(c))
+                if ub < UB:
+                    UB, best_S, best_f = ub, tuple(float(v) for v in c), fc
+            clb = bb.lower(child)
+            done += 1
+            if clb <= UB:
+                heapq.heappush(heap, (clb, next(counter), child))
+        if progress is not None and done % 50 == 0:
+            progress(min(done, max_boxes), max_boxes)
+    if progress is not None:
+        progress(max_boxes, max_boxes)
+    cands = [(lb, box) for lb, _, box in heap if lb <= UB] + [(lb, b) for lb, b in final
+                                                                if lb <= UB]
+    LB = min([lb for lb, _ in cands] + [UB])
+    hull = tuple((min(b[k][0] for _, b in cands), max(b[k][1] for _, b in cands))
+                 for k in range(m)) if cands else tuple((v, v) for v in best_S)
+    return CertifiedPlacement(S_best=best_S, J_best=float(best_f), upper_bound=UB,
+                              lower_bound=float(LB), box=hull,
+                              candidates=tuple(sorted(cands)[:1000]), boxes=done,
+                              converged=bool(UB - LB <= tol), Q=Q, lams=lams)
+
+
+@dataclass(frozen=True)
+class ClosedLoopStability:
+    """Result of :func:`closed_loop_stability`."""
+
+    poles: np.ndarray
+    max_real: float
+    rhp_count: int | None
+    certified: bool
+    note: str
+
+    @property
+    def stable(self) -> bool:
+        """No closed-loop pole in Re s ≥ 0 (certified when ``certified``)."""
+        return self.rhp_count == 0 if self.certified else bool(self.max_real < 0)
+
+
+def closed_loop_stability(plant: tuple, rom: tuple, K, L) -> ClosedLoopStability:
+    """Closed-loop poles of an evaluation plant with a ROM's observer controller, certified.
+
+    The closed-loop matrix of :func:`flexsym.spillover.closed_loop_matrix`; its float64
+    eigenvalues give ``max_real``, and the number of eigenvalues in Re s > 0 is proved by
+    Routh's array (:func:`flexsym.robust.routh_count`) on the exact characteristic
+    polynomial of the matrix (its float64 entries taken as exact rationals: the design
+    as built).
+
+    Parameters
+    ----------
+    plant : tuple
+        (A_e, B_e, C_e) of the evaluation model.
+    rom : tuple
+        (A, B, C) of the ROM.
+    K, L : array_like
+        Controller and observer gains.
+
+    Returns
+    -------
+    ClosedLoopStability
+
+    Examples
+    --------
+    >>> A, B, C = [[0, 1], [0, 0]], [[0], [1]], [[1, 0]]
+    >>> s = closed_loop_stability((A, B, C), (A, B, C), [[2, 3]], [[7], [12]])
+    >>> s.rhp_count, s.certified, s.max_real < 0
+    (0, True, True)
+    >>> closed_loop_stability((A, B, C), (A, B, C), [[-2, 3]], [[7], [12]]).rhp_count
+    1
+    """
+    from fractions import Fraction
+
+    import flint
+
+    from .errors import CertificationError
+    from .robust import routh_count
+    from .spillover import closed_loop_matrix
+
+    M = closed_loop_matrix(plant, rom, K, L)
+    if not np.isfinite(M).all():
+        raise ValueError("the closed-loop matrix has non-finite entries")
+    ev = np.linalg.eigvals(M)
+    ev = ev[np.lexsort((ev.imag, np.abs(ev)))]
+    Mq = flint.fmpq_mat(M.shape[0], M.shape[1],
+                        [flint.fmpq(*Fraction(float(v)).as_integer_ratio()) for v in M.ravel()])
+    cp = Mq.charpoly()
+    coeffs = [Fraction(int(c.p), int(c.q)) for c in reversed(cp.coeffs())]
+    try:
+        cnt = routh_count(coeffs)
+        ok, note = True, "Routh array on the exact characteristic polynomial"
+    except CertificationError as exc:
+        cnt, ok, note = None, False, f"not certified: {exc}"
+    return ClosedLoopStability(poles=ev, max_real=float(ev.real.max()), rhp_count=cnt,
+                               certified=ok, note=note)
 
 
 # --------------------------------------------------------------------------
