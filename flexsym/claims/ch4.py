@@ -450,6 +450,33 @@ def check_example_optimum(ctx):
 
     loc = scipy.optimize.minimize(lambda S: optimal_eigenvectors(A, C_of_S(tuple(S)), obs, res.Q)[2],
                                   S_ARB, method="L-BFGS-B", bounds=[(0, 3), (0, 3)])
+    # the global minimum of (4.7) certified, and the stability at it proved (Routh)
+    from ..placement import certified_placement, closed_loop_stability, placement_problem
+
+    cert = certified_placement(placement_problem(BeamModel(BEAM, 1), ("position", "rate")), obs,
+                               res.Q, tol=1e-6)
+    stab = {}
+    for S in (cert.S_best, S_OPT_PRINTED):
+        dS = assign_observer(A, C_of_S(S), obs, res.Q)
+        stab[S] = closed_loop_stability(_plant(BEAM, S), (A, _problem()[2], C_of_S(S)), K, dS.L)
+    cs, cp = stab[cert.S_best], stab[S_OPT_PRINTED]
+    (b1, b2) = cert.box
+    certified = Finding(
+        "§4.1.3 steps 1–5 / §4.2: minimising J* (4.7) gives the stable optimum (3, 0)",
+        "optimum x₁ = 3 ft, x₂ = 0 ft; the optimal SIMO design is stable (Tables 4.1–4.2)",
+        f"interval branch-and-bound ({cert.boxes} boxes): min J* ∈ [{cert.lower_bound:.7f}, "
+        f"{cert.upper_bound:.7f}] (proved), every minimiser in x₁ ∈ [{b1[0]:.4f}, {b1[1]:.4f}], "
+        f"x₂ ∈ [{b2[0]:.4f}, {b2[1]:.4f}] ft; J*(3, 0) = {J_printed:.5f} > the upper bound, so "
+        f"(3, 0) is not the minimiser of (4.7). Nominal 12th-order loop at S* = "
+        f"({cert.S_best[0]:.4f}, {cert.S_best[1]:.4f}): {cs.rhp_count} poles in Re s > 0 "
+        f"(Routh on the exact characteristic polynomial; max Re = {cs.max_real:+.3f}); at (3, 0): "
+        f"{cp.rhp_count} (max Re = {cp.max_real:+.3f})",
+        "the procedure as stated (min J* on the 4th-order ROM) yields a design the evaluation "
+        "model destabilises: J* sees neither the unmodelled modes nor the measurement spillover "
+        "(2.32) of the rate sensor.  The stable printed (3, 0) cannot be the outcome of step 4 "
+        "as described — a coarse or local search, or an unstated stability screen on the "
+        "evaluation model, chose it.  The procedure needs the closed-loop check (Thm 2.3) as a "
+        "constraint of (4.7)")
     return Outcome(
         Verdict.VERIFIED if (x1_ok and x2_ok) else Verdict.DEVIATION,
         "x₁* = 3 ft, x₂* = 0 ft",
@@ -472,11 +499,14 @@ def check_example_optimum(ctx):
                           f"is stable ({ab[S_OPT_PRINTED]:+.3f})",
                           "J* measures the ROM's eigenvector conditioning only and ignores the "
                           "measurement spillover (2.32) of the rate sensor; placement needs a "
-                          "spillover check (Thm 2.3) as well"),),
+                          "spillover check (Thm 2.3) as well"), certified),
         figures=figs,
         details={"S_opt": res.S_opt, "J_opt": res.J_opt, "kappa_opt": res.kappa_optimal,
                  "place_poles": {m: v.kappa for m, v in cmp.items()},
-                 "max_real_nominal": {str(k): v for k, v in ab.items()}})
+                 "max_real_nominal": {str(k): v for k, v in ab.items()},
+                 "certified": {"lower_bound": cert.lower_bound, "upper_bound": cert.upper_bound,
+                               "box": cert.box, "S_best": cert.S_best, "boxes": cert.boxes,
+                               "rhp_poles": {str(k): v.rhp_count for k, v in stab.items()}}})
 
 
 @claim("ch4.table4.1", chapter=CH, source="§4.2, Table 4.1",
