@@ -591,6 +591,12 @@ class _Problem:
     seed: int
 
     @property
+    def degree(self) -> int:
+        """deg d_P d_C, the degree of every well-posed closed loop's χ."""
+        dP = 2 * len(self.omega) if self.tf is None else len(self.tf[1]) - 1
+        return dP + len(self.cden) - 1
+
+    @property
     def flexible(self) -> np.ndarray:
         return np.flatnonzero(np.asarray(self.omega) > 0)
 
@@ -702,11 +708,12 @@ def _prepare(spec: StudySpec) -> _Problem:
                     tuple(spec.grid.get("x", ())), tuple(spec.grid.get("frequency_scale", ())),
                     spec.samples, spec.chunk, spec.seed)
     # the nominal loop must be proper (χ of full degree); any other failure raises here
-    chi = _chi(prob, np.asarray(prob.omega), np.asarray(prob.zeta), prob.residues[0], 1.0)
-    dP = 2 * len(prob.omega) if tf is None else len(tf[1]) - 1
-    if chi.degree() != dP + len(prob.cden) - 1:
-        raise ValueError("study spec: the loop P·C is improper (the closed loop's "
-                         "characteristic polynomial loses its leading term)")
+    for r in prob.residues:
+        chi = _chi(prob, np.asarray(prob.omega), np.asarray(prob.zeta), r, 1.0)
+        if chi.degree() > prob.degree:
+            raise ValueError("study spec: the loop P·C is improper (deg n_P n_C > deg d_P d_C)")
+        if chi.degree() < prob.degree:
+            raise ValueError("study spec: the nominal loop is ill-posed (1 + P·C = 0 at s = ∞)")
     return prob
 
 
@@ -763,9 +770,14 @@ def _chi(prob: _Problem, omega: np.ndarray, zeta: np.ndarray, residues, k: float
     return dP * dC + nP * nC * (_fq(k) * _fq(prob.gain))
 
 
-def _certify(chi) -> tuple[int, int]:
-    """(state, rhp): state 1 stable, 0 unstable, −1 undecided; rhp −1 when undecided."""
+def _certify(chi, degree: int) -> tuple[int, int]:
+    """(state, rhp): state 1 stable, 0 unstable, −1 undecided; rhp −1 when undecided.
+
+    ``degree`` is deg d_P d_C: a χ of lower degree (a biproper loop with 1 + P·C = 0 at
+    s = ∞, ill-posed) is undecided."""
     c = chi.coeffs()  # ascending
+    if chi.degree() != degree:
+        return -1, -1
     if c[0] == 0:
         return 0, -1  # an exact root at s = 0: not asymptotically stable
     try:
@@ -832,7 +844,7 @@ def _mc_chunk(prob: _Problem, rng, lo: int, count: int) -> dict:
         zeta = zeta0.copy()
         zeta[flex] = zz[r]
         chi = _chi(prob, omega, zeta, prob.residues[0], float(gain[r]), float(scale[r]))
-        state[r], rhp[r] = _certify(chi)
+        state[r], rhp[r] = _certify(chi, prob.degree)
     cols["rhp"] = rhp
     cols["state"] = state
     cols["stable"] = state == 1
@@ -850,7 +862,7 @@ def _grid_chunk(prob: _Problem, lo: int, count: int) -> dict:
     for r in range(count):
         f = prob.fs[fi[r]]
         chi = _chi(prob, omega0 * f, zeta, prob.residues[xi[r]], 1.0)
-        state[r], rhp[r] = _certify(chi)
+        state[r], rhp[r] = _certify(chi, prob.degree)
     return {"cell": cells, "x": np.asarray(prob.xs)[xi], "frequency_scale":
             np.asarray(prob.fs)[fi], "rhp": rhp, "state": state, "stable": state == 1}
 
@@ -1051,7 +1063,8 @@ def _assemble(spec: StudySpec, prob: _Problem, chunks: list) -> StudyResult:
                      "stable": int((state == 1).sum()), "unstable": int((state == 0).sum()),
                      "undecided": int((state == -1).sum()), "seed": spec.seed}
     nominal = _certify(_chi(prob, np.asarray(prob.omega), np.asarray(prob.zeta),
-                            prob.residues[0], 1.0)) if spec.study == "monte-carlo" else None
+                            prob.residues[0], 1.0), prob.degree) \
+        if spec.study == "monte-carlo" else None
     if nominal is not None:
         summary["nominal_rhp"] = nominal[1]
         summary["nominal_stable"] = nominal[0] == 1
