@@ -119,6 +119,10 @@ EXPORTS: dict[str, tuple[str, ...]] = {
         "CharacteristicEquation", "characteristic_equation", "modes_below", "ModeShape",
         "NaturalModes", "natural_modes",
     ),
+    "study": (
+        "STUDY_KINDS", "PLANT_KINDS", "StudySpec", "load_spec", "StudyResult", "run_study",
+        "wilson_interval",
+    ),
 }
 """Public names of each method module (``flexsym.<module>``), exported by the package."""
 

@@ -435,6 +435,36 @@ def load_spec(path: str | Path) -> StudySpec:
     Returns
     -------
     StudySpec
+
+    Examples
+    --------
+    A grid spec written to a file and read back; the grid axes are expanded:
+
+    >>> import tempfile
+    >>> text = '''
+    ... study = "grid"
+    ... seed = 0
+    ... [plant]
+    ... kind = "beam"
+    ... length = 1.0
+    ... EI = 1.0
+    ... rho = 1.0
+    ... modes = 2
+    ... [controller]
+    ... num = [1.0, 2.0]
+    ... den = [1.0, 20.0]
+    ... [grid]
+    ... x = {start = 0.0, stop = 1.0, num = 3}
+    ... frequency_scale = {start = 0.5, stop = 2.0, num = 3, spacing = "log"}
+    ... '''
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     path = Path(d) / "grid.toml"
+    ...     _ = path.write_text(text)
+    ...     spec = load_spec(path)
+    >>> spec.grid["x"], spec.grid["frequency_scale"], spec.samples
+    ((0.0, 0.5, 1.0), (0.5, 1.0, 2.0), 9)
+    >>> spec.text == text
+    True
     """
     p = Path(path)
     if not p.is_file():

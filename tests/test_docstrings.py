@@ -26,6 +26,8 @@ MODULES = [
     "flexsym.loci",
     "flexsym.leadlag",
     "flexsym.rootlocus",
+    "flexsym.study",
+    "flexsym.family",
 ]
 
 _HEADER_RULE = re.compile(r"-{3,}")
