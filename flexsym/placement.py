@@ -854,7 +854,8 @@ class PlacementProblem:
     of the k-th sensor's output row c_k(x) (float64); ``column_ball(k, lo, hi, d, prec)``
     a list of python-flint balls enclosing it for every x in [lo, hi] (the certified mode
     shapes of :mod:`flexsym.eigenmodes` on an interval).  ``zero_ends[k]`` lists the ends
-    where c_k vanishes for every mode (an end condition), ``rebuild(n)`` the same problem
+    e where c_k vanishes for every mode (an end condition) as (e, μ): c_k and its first
+    μ − 1 derivatives are 0 there; ``rebuild(n)`` the same problem
     with n flexible modes (the evaluation model).
     """
 
@@ -1075,7 +1076,14 @@ def _structure_problem(structure, kinds, n, actuator) -> PlacementProblem:
     zero = []
     for kind in kinds:
         dd = 1 if kind == "slope" else 0
-        zero.append(tuple(e for e in (0.0, Lx) if _fixed(structure, e, dd)))
+        ends = []
+        for e in (0.0, Lx):
+            mu = 0   # c_k and its first mu − 1 derivatives vanish at e for every mode
+            while _fixed(structure, e, dd + mu):
+                mu += 1
+            if mu:
+                ends.append((e, mu))
+        zero.append(tuple(ends))
     return PlacementProblem(A=A, B=B, kinds=kinds, bounds=((0.0, Lx),) * len(kinds),
                             column=column, column_ball=column_ball, zero_ends=tuple(zero),
                             rebuild=lambda nn: _structure_problem(structure, kinds, nn, actuator),
@@ -1205,14 +1213,16 @@ class _BoxBounds:
             self.cache[key] = self.p.column_ball(kk, lo, hi, d, self.prec)
         return self.cache[key]
 
-    def _columns(self, box):
+    def _columns(self, box, force: bool = False):
         """Columns spanning a space that holds range C(S)ᵗ for every S in the box.
 
         Near a coincidence of same-kind sensors or an end where the output vanishes,
         the Newton divided differences c[x_1, x_2] ∈ hull c'(…), c[x_1, x_2, x_3] ∈
         hull c''(…)/2 (mean value theorem, componentwise) replace the nearly dependent
         columns: the same span for distinct points, a larger one at coincidences, so the
-        distance of q_i to it stays a lower bound of J_i.  Returns (columns, plain)."""
+        distance of q_i to it stays a lower bound of J_i.  ``force``: use them at any
+        distance (a retry when the plain columns cancel below their enclosure's width).
+        Returns (columns, plain)."""
         import flint
 
         m = self.p.m
@@ -1227,13 +1237,14 @@ class _BoxBounds:
             group = [k]
             for l_ in range(k + 1, m):
                 if (not used[l_] and self.p.kinds[l_] == self.p.kinds[k]
-                        and box[l_][0] - box[group[-1]][1] <= w):
+                        and (force or box[l_][0] - box[group[-1]][1] <= w)):
                     group.append(l_)
-            ends = [e for e in self.p.zero_ends[k] if min(abs(e - lo), abs(e - hi)) <= w
-                    or lo <= e <= hi]
-            nodes_lo = min([box[g][0] for g in group] + ends)
-            nodes_hi = max([box[g][1] for g in group] + ends)
-            off = 1 if ends else 0
+            ends = [(e, mu) for e, mu in self.p.zero_ends[k]
+                    if force or min(abs(e - lo), abs(e - hi)) <= w or lo <= e <= hi]
+            nodes_lo = min([box[g][0] for g in group] + [e for e, _ in ends])
+            nodes_hi = max([box[g][1] for g in group] + [e for e, _ in ends])
+            # c = (x − e)^mu c[e, …, e, x]: the end enters as a node of multiplicity mu
+            off = max([mu for _, mu in ends], default=0)
             if len(group) == 1 and not ends:
                 cols[k] = self.col(k, lo, hi, 0)
                 used[k] = True
@@ -1267,6 +1278,23 @@ class _BoxBounds:
         Ji = self.qq[i] - (b.conjugate().transpose() * y)[0, 0].real
         return Ji, G, y
 
+    def _support_bound(self, i, cols):
+        """J_i ≥ dist(q_i, Ψ_i W)², W spanned by the unit vectors of the entries that are
+        not exactly zero in some column (a subspace holding every column, whatever S)."""
+        import flint
+
+        supp = tuple(r for r in range(len(cols[0])) if any(not c[r].is_zero() for c in cols))
+        key = ("support", i, supp)
+        if key not in self.cache:
+            n = len(cols[0])
+            unit = [[flint.acb(1 if r == j else 0) for j in supp] for r in range(n)]
+            try:
+                self.cache[key] = self._solve(i, [[unit[r][k] for r in range(n)]
+                                                  for k in range(len(supp))])[0]
+            except ZeroDivisionError:
+                self.cache[key] = flint.arb(0)
+        return self.cache[key]
+
     def point(self, S):
         """Ball of J*(S) at a point."""
         import flint
@@ -1277,31 +1305,39 @@ class _BoxBounds:
 
     def lower(self, box) -> float:
         """A proved lower bound of J* over the box (natural and mean-value forms)."""
+        first = self._lower(box, False)
+        if first[1]:
+            return first[0]
+        return max(first[0], self._lower(box, True)[0])
+
+    def _lower(self, box, force: bool) -> tuple[float, bool]:
         import flint
 
         with flint.ctx.workprec(self.prec):
-            cols, plain = self._columns(box)
+            cols, plain = self._columns(box, force)
             nat = flint.arb(0)
             parts = []
             for i in range(len(self.psi)):
                 try:
                     Ji, G, y = self._solve(i, cols)
                 except ZeroDivisionError:
+                    # M_i not certifiably invertible on the box: range G_i(S) lies in
+                    # Ψ_i·span{e_j : j in the structural support of the columns}
                     parts = None
-                    continue  # M_i not certifiably invertible on the box: J_i ≥ 0 only
+                    Ji = self._support_bound(i, cols)
                 if Ji.lower() > 0:
                     nat += Ji.lower()
                 if parts is not None:
                     parts.append((Ji, G, y))
             best = max(_down(nat), 0.0)
             if not plain or parts is None:
-                return best
+                return best, parts is not None
             # mean-value form: J(X) ⊆ J(c) + Σ_k ∂_k J(X) (X_k − c_k)
             c = [0.5 * (lo + hi) for lo, hi in box]
             try:
                 Jc = self.point(c)
             except ZeroDivisionError:
-                return best
+                return best, True
             dcols = [[flint.acb(v) for v in self.col(k, lo, hi, 1)]
                      for k, (lo, hi) in enumerate(box)]
             mv = Jc
@@ -1313,7 +1349,7 @@ class _BoxBounds:
                     dg = self.psi[i] * flint.acb_mat(n, 1, dcols[k])
                     gk += -2 * (y[k, 0].conjugate() * (dg.conjugate().transpose() * r)[0, 0]).real
                 mv += gk * (_interval(lo, hi) - c[k])
-            return max(best, _down(mv))
+            return max(best, _down(mv)), True
 
 
 def _down(a) -> float:
@@ -1435,7 +1471,7 @@ def certified_placement(problem: PlacementProblem, lams: Sequence[complex], Q, *
     axes = [np.linspace(lo, hi, max(2, starts)) for lo, hi in bounds]
     pts = [S for S in itertools.product(*axes) if ordered(S)]
     vals = sorted((fg(S)[0], S) for S in pts)
-    best_S, best_f = vals[0][1], vals[0][0]
+    best_S, best_f = tuple(float(v) for v in vals[0][1]), vals[0][0]
     for f0, S0 in vals[:max(3, 2 * m)]:
         r = scipy.optimize.minimize(fg, S0, jac=True, method="L-BFGS-B", bounds=bounds)
         S = tuple(np.sort(r.x) if len(same) == m * (m - 1) // 2 and m > 1 else r.x)
@@ -1443,7 +1479,11 @@ def certified_placement(problem: PlacementProblem, lams: Sequence[complex], Q, *
         if f < best_f:
             best_S, best_f = tuple(float(v) for v in S), f
     bb = _BoxBounds(problem, lams, Q, prec)
-    UB = _up(bb.point(best_S))
+    try:
+        UB = _up(bb.point(best_S))
+    except ZeroDivisionError:
+        raise ValueError(f"J* at the best start {best_S} cannot be certified (C(S) not of "
+                         "full rank in ball arithmetic; raise prec)") from None
     counter = itertools.count()
     root = tuple(bounds)
     heap = [(bb.lower(root), next(counter), root)]
@@ -1469,7 +1509,10 @@ def certified_placement(problem: PlacementProblem, lams: Sequence[complex], Q, *
             c = tuple(0.5 * (lo + hi) for lo, hi in child)
             fc = fg(c)[0] if ordered(c) else math.inf
             if fc < best_f:
-                ub = _up(bb.point(c))
+                try:
+                    ub = _up(bb.point(c))
+                except ZeroDivisionError:  # C(c) not certifiably of full rank
+                    ub = math.inf
                 if ub < UB:
                     UB, best_S, best_f = ub, tuple(float(v) for v in c), fc
             clb = bb.lower(child)
