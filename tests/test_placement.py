@@ -184,3 +184,25 @@ def test_cli_user_problem_and_errors(capsys):
                 ["--eigenvalues=-1,-2,-3,-4", "--length", "2"], []):
         with pytest.raises(ValueError):
             _cli(["placement", "--quiet", "--grid", "5"] + bad, capsys)
+
+
+def test_cli_structure_certified_and_errors(capsys):
+    """--structure, --sensors N --kinds, --certify: the certified bounds bracket the grid's
+    J*, and the closed loop is checked (Routh) at the certified optimum."""
+    rc, out = _cli(["placement", "--structure", "slewing-link", "--sensors", "1", "--kinds",
+                    "slope", "--eigenvalues=-1,-2,-1+2j,-1-2j", "--grid", "11", "--quiet",
+                    "--certify", "--controller-eigenvalues=-1+1j,-1-1j,-2,-3",
+                    "--eval-modes", "2", "--format", "json"], capsys)
+    d = json.loads(out.out)
+    c = d["certified"]
+    assert rc == 0 and c["converged"]
+    # the certified optimum is no worse than the grid's local search (within the tolerance)
+    assert c["lower_bound"] <= c["upper_bound"] <= d["J_optimal"] + 1e-6
+    assert d["closed_loop_rhp_poles"] == sum(z["re"] > 0 for z in d["closed_loop_poles"])
+    assert len(d["closed_loop_poles"]) == 2 * (2 + 1) + 4   # evaluation model + observer
+    for bad in (["--structure", "nope"], ["--sensors", "2", "--kinds", "slope,slope,slope"],
+                ["--sensors", "4"], ["--sensors", "position", "--kinds", "slope"],
+                ["--kinds", "slope"]):
+        with pytest.raises(ValueError):
+            _cli(["placement", "--quiet", "--grid", "5", "--eigenvalues=-1,-2,-3,-4"] + bad,
+                 capsys)

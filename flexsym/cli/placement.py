@@ -24,7 +24,7 @@ MAX_EVALUATIONS = 100_000
 
 from ..thesis import beam_3ft
 
-__all__ = ["register"]
+__all__ = ["register", "load_structure_arg"]
 
 
 def _complex_list(text: str, what: str) -> list[complex]:
@@ -51,6 +51,60 @@ def _progress(quiet: bool):
     return lambda k, total: show(k, total, "J* grid search")
 
 
+def load_structure_arg(text: str, option: str = "--structure"):
+    """A structure from a preset name (``thesis-3ft`` is the dissertation's beam as a
+    translating-base, free-tip structure) or a TOML file."""
+    from pathlib import Path
+
+    from ..structure import PRESETS, End, Segment, Structure, load_structure, preset
+
+    if text == "thesis-3ft":
+        b = beam_3ft()
+        return Structure((Segment(b.length, b.EI, b.rho),), End("translating"), End("free"),
+                         name=b.name, unit=b.unit)
+    if text in PRESETS:
+        return preset(text)
+    if text.endswith(".toml") or Path(text).exists():
+        return load_structure(text)
+    raise ValueError(f"{option} {text!r}: not a preset (thesis-3ft, {', '.join(PRESETS)}) "
+                     "and not a .toml file")
+
+
+def _kinds_arg(args) -> tuple:
+    """Sensor kinds from --sensors (a count N, or the kinds themselves) and --kinds."""
+    raw = args.sensors
+    count = None
+    if raw is not None and raw.strip().isdigit():
+        count = int(raw)
+        if not 1 <= count <= MAX_SENSORS:
+            raise ValueError(f"--sensors: 1 to {MAX_SENSORS} sensors, got {count}")
+        raw = None
+    if raw is not None and args.kinds is not None:
+        raise ValueError("--sensors lists the kinds already; give --sensors N with --kinds")
+    text = raw if raw is not None else (args.kinds or ("displacement" if count else
+                                                       "position,rate"))
+    kinds = tuple(k.strip() for k in text.split(",") if k.strip())
+    if count is not None:
+        if len(kinds) == 1:
+            kinds = kinds * count
+        elif len(kinds) != count:
+            raise ValueError(f"--kinds: {count} sensors need 1 or {count} kinds, got {len(kinds)}")
+    if not 1 <= len(kinds) <= MAX_SENSORS:
+        raise ValueError(f"--sensors: 1 to {MAX_SENSORS} sensors, got {len(kinds)}")
+    return kinds
+
+
+def _actuator_arg(text):
+    if text is None:
+        return None
+    if text.startswith("force@"):
+        try:
+            return ("force", float(text[6:]))
+        except ValueError:
+            raise ValueError(f"--actuator {text!r}: force@X needs a number X") from None
+    return text
+
+
 def _cz(z) -> dict:
     z = complex(z)
     return {"re": float(z.real), "im": float(z.imag)}
@@ -58,8 +112,7 @@ def _cz(z) -> dict:
 
 def _cmd_placement(args: argparse.Namespace) -> int:
     from ..model import Beam, BeamModel
-    from ..placement import beam_placement_problem, optimal_sensor_placement, state_feedback_gain
-    from ..spillover import closed_loop_matrix
+    from ..placement import optimal_sensor_placement, state_feedback_gain
 
     if args.example is not None:
         if args.example != "4.2":
@@ -67,6 +120,7 @@ def _cmd_placement(args: argparse.Namespace) -> int:
         given = [opt for opt, v in (("--eigenvalues", args.eigenvalues),
                                     ("--controller-eigenvalues", args.controller_eigenvalues),
                                     ("--sensors", args.sensors), ("--start", args.start),
+                                    ("--structure", args.structure), ("--kinds", args.kinds),
                                     ("--modes", args.modes), ("--eval-modes", args.eval_modes),
                                     ("--length", args.length), ("--EI", args.EI),
                                     ("--rho", args.rho)) if v is not None]
@@ -97,9 +151,10 @@ def _cmd_placement(args: argparse.Namespace) -> int:
         obs = _complex_list(args.eigenvalues, "--eigenvalues")
         ctrl = _complex_list(args.controller_eigenvalues, "--controller-eigenvalues") \
             if args.controller_eigenvalues else None
-        sensors = tuple(s.strip() for s in (args.sensors or "position,rate").split(","))
-        if not 1 <= len(sensors) <= MAX_SENSORS:
-            raise ValueError(f"--sensors: 1 to {MAX_SENSORS} sensors, got {len(sensors)}")
+        sensors = _kinds_arg(args)
+        if args.structure is not None:
+            structure = load_structure_arg(args.structure)
+            beam = structure
         rom_modes = _validate.integer(1 if args.modes is None else args.modes, "--modes", 1,
                                       MAX_ROM_MODES)
         eval_modes = _validate.integer(5 if args.eval_modes is None else args.eval_modes,
@@ -117,8 +172,26 @@ def _cmd_placement(args: argparse.Namespace) -> int:
         raise ValueError(f"--grid {grid} with {len(sensors)} sensors is {grid ** len(sensors):,} "
                          f"evaluations of J (limit {MAX_EVALUATIONS:,}, about a minute): use "
                          f"--grid <= {top}")
-    rom = BeamModel(beam, rom_modes)
-    A, B, C_of_S, bounds = beam_placement_problem(rom, sensors)
+    from ..placement import (
+        certified_placement,
+        closed_loop_stability,
+        placement_problem,
+        _kinds,
+    )
+
+    if args.structure is not None and args.example is None:
+        problem = placement_problem(structure, sensors, modes=rom_modes,
+                                    actuator=_actuator_arg(args.actuator))
+    else:
+        if any(k not in ("position", "rate", "displacement", "velocity") for k in sensors):
+            raise ValueError(f"--sensors/--kinds: the beam model has position (displacement) "
+                             f"and rate (velocity) sensors, got {', '.join(sensors)}; use "
+                             "--structure thesis-3ft for slope sensors")
+        sensors = tuple({"displacement": "position", "velocity": "rate"}.get(k, k)
+                        for k in sensors)
+        problem = placement_problem(BeamModel(beam, rom_modes), sensors)
+    _kinds(sensors)
+    A, B, C_of_S, bounds = problem.A, problem.B, problem.C, list(problem.bounds)
     n = A.shape[0]
     if len(obs) != n:
         raise ValueError(f"--eigenvalues: the ROM has order {n}, {len(obs)} eigenvalues given")
@@ -128,9 +201,20 @@ def _cmd_placement(args: argparse.Namespace) -> int:
         raise ValueError(f"--start: positions must lie in [0, {beam.length}]")
     res = optimal_sensor_placement(A, C_of_S, obs, S0, bounds, grid=grid, u0=args.u0,
                                    progress=_progress(args.quiet))
+    cert = None
+    if args.certify:
+        show = None if args.quiet else progress_printer(unit="box")
+        cert = certified_placement(problem, obs, res.Q, tol=args.tol,
+                                   progress=None if show is None else
+                                   (lambda k, t: show(k, t, "interval branch-and-bound")))
+        S_star = cert.S_best
+    else:
+        S_star = res.S_opt
     doc = {
         "source": source,
-        "beam": {"length": beam.length, "EI": beam.EI, "rho": beam.rho, "unit": beam.unit},
+        "beam": ({"length": beam.length, "EI": beam.EI, "rho": beam.rho, "unit": beam.unit}
+                 if hasattr(beam, "EI") else
+                 {"structure": beam.name, "length": beam.length, "unit": beam.unit}),
         "rom_modes": rom_modes, "evaluation_modes": eval_modes, "sensors": list(sensors),
         "observer_eigenvalues": [_cz(z) for z in obs],
         "initial_positions": list(S0),
@@ -144,26 +228,31 @@ def _cmd_placement(args: argparse.Namespace) -> int:
         "observer_gain": res.design.L.tolist(),
         "closed_loop_poles": None,
         "closed_loop_stable": None,
+        "certified": None if cert is None else {
+            "lower_bound": cert.lower_bound, "upper_bound": cert.upper_bound,
+            "positions": list(cert.S_best), "box": [list(b) for b in cert.box],
+            "boxes": cert.boxes, "converged": cert.converged,
+            "note": "J*(S) >= lower_bound proved on all of Omega (interval branch-and-bound); "
+                    "every global minimiser lies in box"},
     }
     if ctrl is not None:
         if len(ctrl) != n:
             raise ValueError(f"--controller-eigenvalues: {n} needed, got {len(ctrl)}")
         K = state_feedback_gain(A, B, ctrl)
-        ev_model = BeamModel(beam, eval_modes)
-        pos = [x for s, x in zip(sensors, res.S_opt) if s == "position"]
-        rat = [x for s, x in zip(sensors, res.S_opt) if s == "rate"]
-        G = ev_model.state_space(pos, rates=rat)
-        # state_space orders outputs positions first, then rates: reorder to the sensor order
-        order = [i for i, s in enumerate(sensors) if s == "position"] + \
-                [i for i, s in enumerate(sensors) if s == "rate"]
-        Ce = np.zeros_like(np.asarray(G.C))
-        Ce[order] = np.asarray(G.C)
-        ev = np.linalg.eigvals(closed_loop_matrix((G.A, G.B, Ce), (A, B, C_of_S(res.S_opt)),
-                                                  K, res.design.L))
-        ev = ev[np.lexsort((ev.imag, np.abs(ev)))]
+        from ..placement import assign_observer
+
+        Lg = res.design.L if cert is None else assign_observer(A, C_of_S(S_star), obs, res.Q).L
+        ev_problem = problem.rebuild(eval_modes)
+        plant = (ev_problem.A, ev_problem.B, ev_problem.C(S_star))
+        stab = closed_loop_stability(plant, (A, B, C_of_S(S_star)), K, Lg)
+        ev = stab.poles
         doc["controller_eigenvalues"] = [_cz(z) for z in ctrl]
         doc["closed_loop_poles"] = [_cz(z) for z in ev]
-        doc["closed_loop_stable"] = bool(ev.real.max() < 0)
+        doc["closed_loop_positions"] = list(S_star)
+        doc["closed_loop_max_real"] = stab.max_real
+        doc["closed_loop_rhp_poles"] = stab.rhp_count
+        doc["closed_loop_certified"] = stab.note
+        doc["closed_loop_stable"] = bool(stab.stable)
     if args.format == "json":
         json.dump(doc, sys.stdout, indent=1, ensure_ascii=False)
         sys.stdout.write("\n")
@@ -176,7 +265,14 @@ def _cmd_placement(args: argparse.Namespace) -> int:
         print(f"  search: {grid} points per axis (h = {res.grid_step:.4g} {beam.unit}) + "
               f"{len(res.refinements)} local refinements; heuristic lower bound on J*: "
               f"{res.lower_bound_estimate:.5g}")
+        if cert is not None:
+            print(f"  certified: min J* in [{cert.lower_bound:.8g}, {cert.upper_bound:.8g}] "
+                  f"({cert.boxes} boxes), every minimiser in "
+                  + " x ".join(f"[{a:.5g}, {b:.5g}]" for a, b in cert.box) + f" {beam.unit}")
         if doc["closed_loop_poles"] is not None:
+            print(f"  closed loop at S = {', '.join(f'{v:.4g}' for v in S_star)}: "
+                  f"{doc['closed_loop_rhp_poles']} poles in Re s > 0 "
+                  f"({doc['closed_loop_certified']}), max Re = {doc['closed_loop_max_real']:+.4g}")
             print(f"  closed-loop poles ({2 * (eval_modes + 1)}th-order evaluation model + observer), "
                   f"{'stable' if doc['closed_loop_stable'] else 'UNSTABLE (spillover)'}:")
             for z in doc["closed_loop_poles"]:
@@ -192,8 +288,22 @@ def register(subparsers) -> None:
     q.add_argument("--eigenvalues", help="observer eigenvalues, e.g. '-1,-1.5,-2,-3'")
     q.add_argument("--controller-eigenvalues", help="controller eigenvalues (for closed-loop poles)")
     q.add_argument("--sensors", default=None,
-                   help="sensor types in order, 'position'/'rate' (default position,rate; at most "
-                        f"{MAX_SENSORS})")
+                   help="number N of sensors (with --kinds), or their kinds in order, e.g. "
+                        f"'position,rate' (the default; at most {MAX_SENSORS})")
+    q.add_argument("--kinds", default=None,
+                   help="sensor kinds: one for all or one per sensor, among displacement "
+                        "(position), slope, velocity (rate); slope needs --structure")
+    q.add_argument("--structure", metavar="PRESET|FILE.toml", default=None,
+                   help="a structure: thesis-3ft, slewing-link, cantilever-tip-mass, free-free "
+                        "or a TOML file (flexsym.structure); default the 3 ft beam model")
+    q.add_argument("--actuator", default=None,
+                   help="with --structure: torque, base-force, force (tip) or force@X")
+    q.add_argument("--certify", action="store_true",
+                   help="certify the optimum by interval branch-and-bound (a proved lower bound "
+                        "on J*, the box holding every minimiser); the closed loop is then "
+                        "checked at the certified optimum")
+    q.add_argument("--tol", type=float, default=1e-6,
+                   help="--certify: stop when upper - lower bound <= TOL (default 1e-6)")
     q.add_argument("--start", help="initial positions S0 (step 1), comma-separated")
     q.add_argument("--modes", type=int, default=None,
                    help=f"flexible modes in the ROM (1 to {MAX_ROM_MODES}, default 1)")
