@@ -33,6 +33,16 @@ Study kinds
     A map over sensor position x × frequency scale f (ω_i → f ω_i, the residues fixed:
     the dissertation's perturbation, as :func:`flexsym.robust.loop_family`): each cell
     point certified stable, unstable or undecided.
+``minimax``
+    The convergence of the direct method (3.22)–(3.23) of [Thesis]_
+    (:func:`flexsym.minimax.minimax_direct`) from ``samples`` random starts: the unknowns
+    θ, ξ uniform in [``starts.low``, ``starts.high``], λ in (0, ``starts.high``).  A start
+    *succeeds* when the result carries the equalizer certificate (``converged``) and its
+    closed loop Φσ + Ψρ is certified stable (exact Routh on its float64 coefficients);
+    the fraction of successes gets a Wilson interval.  The plant is a ``tf``; the
+    ``[weights]`` are ``kind = "double-integrator"`` or ``"flexible"`` ((3.26), with
+    ``tau1``, ``tau2``, ``reading``) or ``"explicit"`` (``alpha1``, ``beta1``, ``alpha2``,
+    ``beta2``: V = α₁/β₁, W = α₂/β₂ of (3.21)).
 
 Plants: ``modal`` (frequencies and residues), ``beam`` (a user's uniform translating
 beam, :class:`flexsym.model.BeamModel`), ``structure`` (a :mod:`flexsym.structure`
@@ -124,7 +134,7 @@ __all__ = [
     "wilson_interval",
 ]
 
-STUDY_KINDS = ("monte-carlo", "grid")
+STUDY_KINDS = ("monte-carlo", "grid", "minimax")
 """The kinds of study (the spec's ``study`` key)."""
 
 PLANT_KINDS = ("modal", "beam", "structure", "tf")
@@ -134,7 +144,7 @@ _MAX_SAMPLES = 10_000_000
 _MAX_MODES = 60
 
 _TOP = {"study", "seed", "samples", "chunk", "confidence", "plant", "controller",
-        "perturbation", "grid"}
+        "perturbation", "grid", "weights", "starts"}
 _PLANT = {
     "modal": {"kind", "frequencies", "residues", "damping", "sensor"},
     "beam": {"kind", "length", "EI", "rho", "unit", "modes", "x", "sensor", "damping"},
@@ -146,6 +156,10 @@ _CONTROLLER = {"num", "den", "gain"}
 _PERTURBATION = {"frequency_pct", "scale_pct", "damping", "gain_pct"}
 _GRID = {"x", "frequency_scale"}
 _RANGE = {"start", "stop", "num", "spacing"}
+_WEIGHTS = {"double-integrator": {"kind", "tau1", "tau2"},
+            "flexible": {"kind", "tau1", "tau2", "reading"},
+            "explicit": {"kind", "alpha1", "beta1", "alpha2", "beta2"}}
+_STARTS = {"low", "high", "max_nfev"}
 
 
 # ---------------------------------------------------------------------------
@@ -288,6 +302,8 @@ class StudySpec:
         Of the Wilson interval.
     plant, controller, perturbation, grid : dict
         The validated tables (plain values).
+    minimax : dict
+        ``weights`` and ``starts`` of a minimax convergence study.
     text : str
         The spec's TOML text (written into the result's metadata).
 
@@ -324,6 +340,7 @@ class StudySpec:
     controller: Mapping[str, Any]
     perturbation: Mapping[str, Any] = field(default_factory=dict)
     grid: Mapping[str, Any] = field(default_factory=dict)
+    minimax: Mapping[str, Any] = field(default_factory=dict)
     text: str = ""
 
     @property
@@ -370,13 +387,20 @@ class StudySpec:
         StudySpec
         """
         _keys(doc, _TOP, "")
-        for k in ("study", "seed", "plant", "controller"):
+        for k in ("study", "seed", "plant"):
             if k not in doc:
                 raise ValueError(f"study spec: {k!r} is missing")
         study = doc["study"]
         if study not in STUDY_KINDS:
             raise ValueError(f"study spec: study must be one of {', '.join(STUDY_KINDS)}, "
                              f"got {study!r}")
+        if study == "minimax":
+            return cls._minimax(doc, text)
+        if "controller" not in doc:
+            raise ValueError("study spec: 'controller' is missing")
+        for k in ("weights", "starts"):
+            if k in doc:
+                raise ValueError(f"study spec: [{k}] is only used by study = 'minimax'")
         seed = _validate.integer(doc["seed"], "seed", minimum=0)
         confidence = _validate.real(doc.get("confidence", 0.95), "confidence")
         if not 0 < confidence < 1:
@@ -422,7 +446,64 @@ class StudySpec:
         if text is None:
             text = json.dumps(doc, sort_keys=True, default=str)
         return cls(study, seed, samples, chunk, confidence, plant, controller, perturbation,
-                   grid, text)
+                   grid, text=text)
+
+    @classmethod
+    def _minimax(cls, doc: Mapping[str, Any], text: str | None) -> "StudySpec":
+        for k in ("controller", "perturbation", "grid"):
+            if k in doc:
+                raise ValueError(f"study spec: study = 'minimax' designs the controller; "
+                                 f"[{k}] is not used")
+        seed = _validate.integer(doc["seed"], "seed", minimum=0)
+        confidence = _validate.real(doc.get("confidence", 0.95), "confidence")
+        if not 0 < confidence < 1:
+            raise ValueError(f"study spec: confidence must lie in (0, 1), got {confidence!r}")
+        plant = _plant_table(doc["plant"])
+        if plant["kind"] != "tf":
+            raise ValueError("study spec: a minimax study needs a plant of kind 'tf' (num, den)")
+        if "samples" not in doc:
+            raise ValueError("study spec: 'samples' (the number of starts) is missing")
+        samples = _validate.integer(doc["samples"], "samples", minimum=1, maximum=_MAX_SAMPLES)
+        chunk = _validate.integer(doc.get("chunk", 25), "chunk", minimum=1,
+                                  maximum=_MAX_SAMPLES)
+        weights, starts = _minimax_tables(doc)
+        if text is None:
+            text = json.dumps(doc, sort_keys=True, default=str)
+        return cls("minimax", seed, samples, chunk, confidence, plant, {},
+                   minimax={"weights": weights, "starts": starts}, text=text)
+
+
+def _minimax_tables(doc: Mapping[str, Any]) -> tuple[dict, dict]:
+    """The validated [weights] and [starts] of a minimax convergence study."""
+    w = doc.get("weights")
+    if not isinstance(w, Mapping):
+        raise ValueError("study spec: [weights] is missing (study = 'minimax')")
+    kind = w.get("kind")
+    if kind not in _WEIGHTS:
+        raise ValueError(f"study spec: weights.kind must be one of {', '.join(_WEIGHTS)}, "
+                         f"got {kind!r}")
+    _keys(w, _WEIGHTS[kind], "weights")
+    weights: dict = {"kind": kind}
+    for k in sorted(_WEIGHTS[kind] - {"kind", "reading"}):
+        if k not in w:
+            raise ValueError(f"study spec: weights.{k} is missing")
+        weights[k] = _validate.positive(w[k], f"weights.{k}") if k.startswith("tau") else \
+            _poly(w[k], f"weights.{k}")
+    if kind == "flexible":
+        reading = w.get("reading", "power")
+        if reading not in ("power", "printed"):
+            raise ValueError(f"study spec: weights.reading must be 'power' or 'printed', "
+                             f"got {reading!r}")
+        weights["reading"] = reading
+    st = doc.get("starts", {})
+    _keys(st, _STARTS, "starts")
+    lo = _validate.real(st.get("low", -10.0), "starts.low")
+    hi = _validate.real(st.get("high", 10.0), "starts.high")
+    if not lo < hi or hi <= 0:
+        raise ValueError(f"study spec: starts needs low < high and high > 0, got {lo}, {hi}")
+    nfev = _validate.integer(st.get("max_nfev", 400), "starts.max_nfev", minimum=1,
+                             maximum=100_000)
+    return weights, {"low": lo, "high": hi, "max_nfev": nfev}
 
 
 def load_spec(path: str | Path) -> StudySpec:
@@ -714,7 +795,43 @@ def _beam_modes(plant: dict, xs: Sequence[float]):
     return omega, _zetas(plant, plant["modes"], 0.0), res
 
 
-def _prepare(spec: StudySpec) -> _Problem:
+@dataclass(frozen=True)
+class _MinimaxProblem:
+    num: tuple
+    den: tuple
+    weights: Any              # flexsym.minimax.Weights
+    unknowns: int             # θ₂…θ_t, ξ₁…ξ_z, λ
+    low: float
+    high: float
+    max_nfev: int
+    samples: int
+    chunk: int
+    seed: int
+    study: str = "minimax"
+
+
+def _prepare_minimax(spec: StudySpec) -> _MinimaxProblem:
+    from .minimax import (Weights, check_assumptions, direct_structure,
+                          double_integrator_weights, flexible_weights)
+
+    num, den = spec.plant["num"], spec.plant["den"]
+    w = spec.minimax["weights"]
+    if w["kind"] == "double-integrator":
+        weights = double_integrator_weights(w["tau1"], w["tau2"])
+    elif w["kind"] == "flexible":
+        weights = flexible_weights(num, den, w["tau1"], w["tau2"], reading=w["reading"])
+    else:
+        weights = Weights(w["alpha1"], w["beta1"], w["alpha2"], w["beta2"])
+    check_assumptions(num, den, weights)
+    d = direct_structure(num, den, weights)
+    st = spec.minimax["starts"]
+    return _MinimaxProblem(num, den, weights, d.t - 1 + d.z + 1, st["low"], st["high"],
+                           st["max_nfev"], spec.samples, spec.chunk, spec.seed)
+
+
+def _prepare(spec: StudySpec):
+    if spec.study == "minimax":
+        return _prepare_minimax(spec)
     plant = spec.plant
     xs = spec.grid.get("x", ()) if spec.study == "grid" else (plant.get("x", 0.0),)
     tf = None
@@ -820,7 +937,7 @@ def _certify(chi, degree: int) -> tuple[int, int]:
 # ---------------------------------------------------------------------------
 # one task: a chunk of samples
 # ---------------------------------------------------------------------------
-def _run_chunk(prob: _Problem, index: int) -> dict:
+def _run_chunk(prob, index: int) -> dict:
     """The rows of chunk ``index`` as a dict of numpy columns (deterministic in its index)."""
     lo = index * prob.chunk
     count = min(prob.chunk, prob.samples - lo)
@@ -829,7 +946,48 @@ def _run_chunk(prob: _Problem, index: int) -> dict:
     rng = np.random.default_rng(child)
     if prob.study == "grid":
         return _grid_chunk(prob, lo, count)
+    if prob.study == "minimax":
+        return _minimax_chunk(prob, rng, lo, count)
     return _mc_chunk(prob, rng, lo, count)
+
+
+def _minimax_chunk(prob: _MinimaxProblem, rng, lo: int, count: int) -> dict:
+    """Random starts of :func:`flexsym.minimax.minimax_direct`; each result's closed loop
+    Φσ + Ψρ certified by exact Routh (its float64 coefficients taken exactly)."""
+    import flint
+
+    from .errors import FlexsymError
+    from .minimax import minimax_direct
+
+    k = prob.unknowns
+    x0 = np.empty((count, k))
+    x0[:, :-1] = rng.uniform(prob.low, prob.high, size=(count, k - 1))
+    x0[:, -1] = rng.uniform(0.0, prob.high, size=count)  # λ > 0
+    cols: dict[str, np.ndarray] = {"sample": np.arange(lo, lo + count, dtype=np.int64)}
+    cols.update({f"x0_{j + 1}": x0[:, j] for j in range(k)})
+    solved = np.zeros(count, dtype=bool)
+    converged = np.zeros(count, dtype=bool)
+    lam = np.full(count, np.nan)
+    dev = np.full(count, np.nan)
+    state = np.full(count, -1, dtype=np.int8)
+    rhp = np.full(count, -1, dtype=np.int16)
+    for r in range(count):
+        try:
+            res = minimax_direct(prob.num, prob.den, prob.weights, x0[r],
+                                 max_nfev=prob.max_nfev, check=False)
+        except (ValueError, ArithmeticError, np.linalg.LinAlgError, FlexsymError):
+            continue
+        chi = np.asarray(res.chi, dtype=float)
+        if not (np.isfinite(chi).all() and np.isfinite(res.lam) and chi[0] != 0):
+            continue
+        solved[r] = True
+        converged[r] = bool(res.converged)
+        lam[r], dev[r] = float(res.lam), float(res.max_deviation)
+        poly = flint.fmpq_poly([_fq(c) for c in reversed(chi)])
+        state[r], rhp[r] = _certify(poly, chi.size - 1)
+    cols.update(solved=solved, converged=converged, lam=lam, max_deviation=dev, rhp=rhp,
+                state=state, stable=state == 1, success=converged & (state == 1))
+    return cols
 
 
 def _mc_chunk(prob: _Problem, rng, lo: int, count: int) -> dict:
@@ -1087,11 +1245,20 @@ def _assemble(spec: StudySpec, prob: _Problem, chunks: list) -> StudyResult:
     meta = {"flexsym.seed": str(spec.seed), "flexsym.spec": spec.text,
             "flexsym.version": __version__, "flexsym.study": spec.study,
             "flexsym.chunk": str(spec.chunk)}
-    table = pa.table({k: pa.array(v) for k, v in cols.items()}, metadata=meta)
+    nullable = {"lam", "max_deviation"}  # null where the solver returned nothing usable
+    table = pa.table({k: pa.array(v, from_pandas=k in nullable) for k, v in cols.items()},
+                     metadata=meta)
     state = cols["state"]
     summary: dict = {"study": spec.study, "samples": int(state.size),
                      "stable": int((state == 1).sum()), "unstable": int((state == 0).sum()),
                      "undecided": int((state == -1).sum()), "seed": spec.seed}
+    if spec.study == "minimax":
+        summary.update(solved=int(cols["solved"].sum()), converged=int(cols["converged"].sum()),
+                       success=int(cols["success"].sum()))
+        lo, hi = wilson_interval(summary["success"], summary["samples"], spec.confidence)
+        summary.update(fraction_success=summary["success"] / summary["samples"], ci_low=lo,
+                       ci_high=hi, confidence=spec.confidence, ci_method="Wilson score")
+        return StudyResult(spec, table, summary)
     nominal = _certify(_chi(prob, np.asarray(prob.omega), np.asarray(prob.zeta),
                             prob.residues[0], 1.0), prob.degree) \
         if spec.study == "monte-carlo" else None

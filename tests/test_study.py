@@ -363,3 +363,64 @@ def test_cli_writes_the_figure_and_json(tmp_path, capsys):
     assert doc["samples"] == 24 and doc["stable"] + doc["unstable"] + doc["undecided"] == 24
     assert fig.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert out.read_text().startswith("# flexsym.version: ")
+
+
+MINIMAX = """
+study = "minimax"
+seed = 3
+samples = 4
+chunk = 2
+[plant]
+kind = "tf"
+num = [1.0]
+den = [1.0, 0.0, 0.0]
+[weights]
+kind = "double-integrator"
+tau1 = 1.0
+tau2 = 0.5
+[starts]
+low = -10.0
+high = 10.0
+max_nfev = 200
+"""
+
+
+def test_minimax_convergence_study(tmp_path):
+    """Random starts of minimax_direct: the table is the same on a 2-worker cluster; every
+    success reaches the optimum λ that the parametrized method finds from a good start."""
+    from distributed import Client, LocalCluster
+
+    from flexsym.minimax import double_integrator_weights, minimax_parametrized
+
+    spec = StudySpec.from_toml(MINIMAX)
+    res = run_study(spec, serial=True)
+    with LocalCluster(n_workers=2, processes=False, threads_per_worker=1,
+                      dashboard_address=None) as cluster, Client(cluster) as client:
+        other = run_study(spec, scheduler=client)
+    assert _bytes(res, tmp_path / "a.parquet") == _bytes(other, tmp_path / "b.parquet")
+    s = res.summary
+    assert s["samples"] == 4 and s["success"] >= 1
+    assert s["success"] == sum(r["converged"] and r["stable"] for r in res.table.to_pylist())
+    ref = minimax_parametrized([1], [1, 0, 0], double_integrator_weights(1.0, 0.5),
+                               [1.5, 1.0, 1.0, 1.5], form="quadratic")
+    assert ref.converged and ref.stable
+    for r in res.table.to_pylist():
+        if r["success"]:
+            assert math.isclose(r["lam"], ref.lam, rel_tol=1e-6)
+        if not r["solved"]:
+            assert r["lam"] is None
+
+
+def test_minimax_spec_errors():
+    with pytest.raises(ValueError, match="weights.kind must be one of"):
+        StudySpec.from_toml(MINIMAX.replace('"double-integrator"', '"hinf"'))
+    with pytest.raises(ValueError, match="unknown key 'weights.tau3'"):
+        StudySpec.from_toml(MINIMAX.replace("tau2 = 0.5", "tau2 = 0.5\ntau3 = 1"))
+    with pytest.raises(ValueError, match="needs a plant of kind 'tf'"):
+        StudySpec.from_toml(MINIMAX.replace('kind = "tf"\nnum = [1.0]\nden = [1.0, 0.0, 0.0]',
+                                            'kind = "modal"\nfrequencies = [0.0]\n'
+                                            'residues = [1.0]'))
+    with pytest.raises(ValueError, match=r"\[controller\] is not used"):
+        StudySpec.from_toml(MINIMAX + "[controller]\nnum = [1.0]\nden = [1.0]\n")
+    with pytest.raises(ValueError, match=r"\[weights\] is only used"):
+        StudySpec.from_toml(MODAL_MC + "[weights]\nkind = \"flexible\"\n")

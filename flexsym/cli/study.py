@@ -30,6 +30,12 @@ def _summary_lines(res) -> list[str]:
              f"{'cells' if s['study'] == 'grid' else 'samples'} in {res.spec.n_chunks} tasks"]
     lines.append(f"certified stable: {s['stable']}, unstable: {s['unstable']}, "
                  f"undecided: {s['undecided']}  (exact Routh–Hurwitz per sample)")
+    if s["study"] == "minimax":
+        lines.append(f"starts solved: {s['solved']}, converged (equalizer certificate): "
+                     f"{s['converged']}, converged and certified stable: {s['success']}")
+        lines.append(f"fraction converged to a stable equalizer: {_fmt(s['fraction_success'])}, "
+                     f"{100 * s['confidence']:g} % Wilson score interval "
+                     f"[{_fmt(s['ci_low'])}, {_fmt(s['ci_high'])}]")
     if s["study"] == "monte-carlo":
         lines.append(f"nominal loop: {'stable' if s['nominal_stable'] else 'not stable'}")
         lines.append(f"fraction stable: {_fmt(s['fraction_stable'])}, "
@@ -51,6 +57,13 @@ def _plot(res, path: Path) -> None:
         fig = study_map_plot(xs, fs, state, xlabel="sensor position x",
                              ylabel="frequency scale f", logy=log,
                              title="certified stability (exact Routh–Hurwitz per cell)")
+    elif res.summary["study"] == "minimax":
+        solved = np.asarray(t["solved"])
+        lam = np.asarray(t["lam"].to_numpy(zero_copy_only=False))[solved]
+        fig = study_histogram_plot(lam, np.asarray(t["success"])[solved],
+                                   xlabel="λ reached by minimax_direct (solved starts)",
+                                   title="minimax convergence study: green = converged to a "
+                                         "certified stable equalizer")
     else:
         fig = study_histogram_plot(np.asarray(t["mean_frequency_factor"]),
                                    np.asarray(t["stable"]),
@@ -103,8 +116,10 @@ def register(sub) -> None:
         "study", help="Monte Carlo / grid stability studies on Dask (flexsym.study)",
         description=(
             "Run the parameter study described by SPEC.toml (see flexsym.study): a Monte Carlo "
-            "over uncertain modal frequencies, damping and gain, or a grid of sensor position "
-            "x frequency scale. Every sample's stability is certified (exact Routh-Hurwitz). "
+            "over uncertain modal frequencies, damping and gain, a grid of sensor position "
+            "x frequency scale, or the convergence of the minimax direct method from random "
+            "starts. Every sample's stability is certified (exact Routh-Hurwitz). Limits: "
+            "samples (grid cells) <= 10^7, modes <= 60. "
             "Tasks run on a LocalCluster on this machine (one worker per core) unless "
             "--scheduler or --serial is given; the table is identical in every case."))
     q.add_argument("spec", metavar="SPEC.toml", help="the study spec (TOML)")
