@@ -15,6 +15,7 @@ from strategies import plants, sized_plants
 from flexsym.leadlag import (
     GeneralizedLeadLag,
     classify_plant,
+    design_leadlag,
     derive_departure_angles,
     theorem33_conditions,
 )
@@ -215,3 +216,62 @@ def test_cli_bad_input(capsys):
         _run_cli(["leadlag", "--x", "5"], capsys)
     with pytest.raises(ValueError):
         _run_cli(["leadlag", "--x", "0.6", "--design"], capsys)   # NMP zero: outside (3.38)
+
+
+def test_class_plant_of_any_structure_and_the_named_conditions():
+    """The (3.38) plant of a modal model: the thesis beam as a structure agrees with
+    classify_beam; each way out of the class names its condition."""
+    from flexsym.leadlag import class_plant, classify_beam, structure_model
+    from flexsym.structure import End, Segment, Structure, preset
+    from flexsym.thesis import beam_3ft
+
+    b = beam_3ft()
+    st = Structure([Segment(b.length, b.EI, b.rho)], End("translating"), End("free"))
+    pc = class_plant(structure_model(st, 3, [("displacement", 0.8)]))
+    ref = classify_beam(b, 3, 0.8)
+    assert pc.in_class and pc.n == ref.n and pc.types == ref.types
+    # (the frequencies differ: classify_beam uses the 3-mode assumed-modes model (2.20),
+    # structure_model the exact natural modes; the first pole agrees to ~1e-4)
+    assert abs(pc.P[0] / ref.P[0] - 1) < 1e-3
+    link = preset("slewing-link")
+    cases = {
+        "zeros ±jZ_k on the jω-axis": structure_model(link, 2, [("displacement", 1.0)]),
+        "no zero at s = 0": structure_model(link, 2, [("velocity", 0.0)]),
+        "double pole s² at the origin (rigid-body mode)":
+            structure_model(preset("cantilever-tip-mass"), 2, [("displacement", 1.0)]),
+        "poles ±jP_k on the jω-axis":
+            structure_model(Structure(link.segments, link.base, link.tip, 0.01), 2,
+                            [("slope", 0.0)]),
+    }
+    for condition, model in cases.items():
+        c = class_plant(model)
+        assert not c.in_class and c.condition == condition, (condition, c.reason)
+        with pytest.raises(ValueError, match="outside class"):
+            design_leadlag(model)
+    damped = cases["poles ±jP_k on the jω-axis"]
+    assert class_plant(damped, ignore_damping=True).in_class
+
+
+def test_design_for_a_structure_is_stable():
+    from flexsym.leadlag import plant_from_structure
+    from flexsym.rootlocus import k_stability
+    from flexsym.structure import preset
+
+    pc = plant_from_structure(preset("free-free"), 3, 0.0, actuator=("force", 0.0))
+    res = design_leadlag(pc, K_range=(1e-2, 1e4), restarts=2)
+    assert res.k_stable and res.stable
+    G, Ht = pc.tf(), res.H.tf()
+    char = np.polyadd(np.polymul(G.den[0][0], Ht.den[0][0]), np.polymul(G.num[0][0], Ht.num[0][0]))
+    assert np.roots(char).real.max() < 0
+    assert all(s.k_stabilizable for s in k_stability(pc.open_loop(res.H), compute_K0=False))
+
+
+def test_cli_structure(capsys):
+    rc, out = _run_cli(["leadlag", "--structure", "slewing-link", "--modes", "2", "--x", "0",
+                        "--sensor-kind", "slope", "--design", "--format", "json"], capsys)
+    doc = json.loads(out)
+    assert rc == 0 and doc["plant_class"]["in_class"] and doc["stable"] is True
+    for bad in (["--structure", "slewing-link", "--x", "1", "--design"],
+                ["--sensor-kind", "slope"], ["--structure", "nope"]):
+        with pytest.raises(ValueError):
+            _run_cli(["leadlag", "--modes", "2"] + bad, capsys)

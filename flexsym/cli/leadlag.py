@@ -29,8 +29,17 @@ def register(subparsers) -> None:
     p = subparsers.add_parser("leadlag", help="generalized lead-lag compensation (§3.3)")
     p.add_argument("--modes", type=int, default=5, help="number n of flexible modes (default 5)")
     p.add_argument("--x", type=float, default=0.5, help="sensor position (default 0.5)")
-    p.add_argument("--unit", choices=("ft", "m", "L"), default="ft",
-                   help="unit of --x: ft, m or L (fraction of the length); default ft")
+    p.add_argument("--unit", choices=("ft", "m", "L"), default=None,
+                   help="unit of --x: ft, m or L (fraction of the length); default the "
+                        "structure's (ft for the 3 ft beam)")
+    p.add_argument("--structure", metavar="PRESET|FILE.toml", default=None,
+                   help="any structure (thesis-3ft, slewing-link, cantilever-tip-mass, free-free "
+                        "or a TOML file): its plant of class (3.38) from the certified modes")
+    p.add_argument("--sensor-kind", choices=("displacement", "slope", "velocity"),
+                   default="displacement", help="with --structure: the sensor (default "
+                                                "displacement)")
+    p.add_argument("--actuator", default=None,
+                   help="with --structure: torque, base-force, force (tip) or force@X")
     p.add_argument("--Kh", type=float, default=None,
                    help="compensator gain (default: 100000 for Example 3.5's H)")
     p.add_argument("--design", action="store_true",
@@ -66,17 +75,34 @@ def _cmd_leadlag(args: argparse.Namespace) -> int:
                          f"got {args.scale}")
     if args.Kh is not None and not (0 < args.Kh <= KH_MAX):
         raise ValueError(f"--Kh must lie in (0, {KH_MAX:g}], got {args.Kh}")
-    beam = beam_3ft()
-    x = beam.position(args.x, args.unit)
     plot = output_file(args.plot, "--plot", ".png")
-    pc = classify_beam(beam, args.modes, x)
-    G = BeamModel(beam if args.scale == 1 else beam.frequency_scaled(args.scale),
-                  args.modes).transfer_function(x)
+    if args.structure is not None:
+        from ..leadlag import class_plant, structure_model
+        from .placement import _actuator_arg, load_structure_arg
+
+        if args.scale != 1:
+            raise ValueError("--scale applies to the 3 ft beam model only")
+        beam = load_structure_arg(args.structure)
+        x = beam.position(args.x, args.unit)
+        model = structure_model(beam, args.modes, [(args.sensor_kind, x)],
+                                _actuator_arg(args.actuator))
+        pc = class_plant(model)
+        G = pc.tf() if pc.in_class else model.transfer_function()
+    else:
+        if args.sensor_kind != "displacement" or args.actuator is not None:
+            raise ValueError("--sensor-kind and --actuator need --structure")
+        beam = beam_3ft()
+        x = beam.position(args.x, args.unit or "ft")
+        pc = classify_beam(beam, args.modes, x)
+        G = BeamModel(beam if args.scale == 1 else beam.frequency_scaled(args.scale),
+                      args.modes).transfer_function(x)
     if args.design:
         if not pc.in_class:
             raise ValueError(f"x = {x:g} {beam.unit}: plant outside class (3.38): {pc.reason}")
-        H = design_leadlag(pc, BeamModel(beam, args.modes).transfer_function(x), restarts=3,
-                           K_range=(1e2, 1e7)).H
+        G_design = pc.tf() if args.structure is not None else \
+            BeamModel(beam, args.modes).transfer_function(x)
+        H = design_leadlag(pc, G_design, restarts=3,
+                           K_range=(1e-2, 1e7) if args.structure is not None else (1e2, 1e7)).H
         if args.Kh is not None:
             H = H.with_gain(args.Kh)
     else:
