@@ -123,6 +123,10 @@ EXPORTS: dict[str, tuple[str, ...]] = {
         "STUDY_KINDS", "PLANT_KINDS", "StudySpec", "load_spec", "StudyResult", "run_study",
         "wilson_interval",
     ),
+    "family": (
+        "PlantFamily", "CrossingPole", "BeamFamily", "ModalFamily", "as_family",
+        "structure_family", "fem_family",
+    ),
 }
 """Public names of each method module (``flexsym.<module>``), exported by the package."""
 

@@ -2268,6 +2268,40 @@ class NaturalModes:
             self._balls[key] = ball
         return self._balls[key]
 
+    def omega_ball(self, i: int, prec: int):
+        """ω_i as a python-flint ball at ``prec`` bits (β_iL re-certified at that precision).
+
+        ``omega_arb`` holds the enclosures at the precision of ``digits``; a certificate that
+        doubles its precision (the zeros of :mod:`flexsym.family`) needs them tighter.
+
+        Parameters
+        ----------
+        i : int
+            Flexible mode, 1 … count.
+        prec : int
+            Working precision in bits.
+
+        Returns
+        -------
+        flint.arb
+
+        Examples
+        --------
+        >>> from flexsym.structure import preset
+        >>> m = natural_modes(preset("free-free"), 1)
+        >>> w = m.omega_ball(1, 200)
+        >>> bool(w.contains(m.omega_arb[0].mid()) or m.omega_arb[0].overlaps(w)), w.rad() < 1e-55
+        (True, True)
+        """
+        import flint
+
+        i = _validate.integer(i, "i", 1, self.count)
+        prec = _validate.prec(prec, minimum=16)
+        kappa = self._ball(i, prec)
+        L, EI1, rho1 = self._problem.scale
+        with flint.ctx.workprec(prec + 20):
+            return kappa**2 * (_arb_const(EI1) / _arb_const(rho1)).sqrt() / _arb_const(L) ** 2
+
     # -- shapes ---------------------------------------------------------------------------
     def shape(self, i: int) -> ModeShape:
         """The mode shape of flexible mode ``i`` (1 … count).
@@ -2363,7 +2397,12 @@ class NaturalModes:
         return coeffs, betas
 
     # -- rigid-body modes -----------------------------------------------------------------
+    # compiled once per mode (lambdify costs ~5 ms; a sweep of a structure with a rigid
+    # body evaluates the shapes thousands of times)
     def _rigid_float(self, k: int):
+        key = ("rigid-float", k)
+        if key in self._float_cache:
+            return self._float_cache[key]
         polys = self._rigid[k - 1]
         L = self._problem.structure.length
         fns = [[sp.lambdify(_tau, sp.diff(pj, _tau, n) / (float(self._problem.lengths[j]) * L) ** n,
@@ -2372,15 +2411,22 @@ class NaturalModes:
         def ev(j, s, n):
             t = s / (float(self._problem.lengths[j]) * L)
             return np.broadcast_to(np.asarray(fns[j][n](t), dtype=float), np.shape(s))
+        self._float_cache[key] = ev
         return ev
 
+    def _rigid_compiled(self, kind: str, k: int, j: int, n: int):
+        key = ("rigid-" + kind, k, j, n)
+        cache = self._mp_cache if kind == "mp" else self._arb_cache
+        if key not in cache:
+            e = sp.diff(self._rigid[k - 1][j], _tau, n) / self._problem.lengths[j] ** n
+            cache[key] = (_compile_mp if kind == "mp" else _compile_arb)(e, (_tau,))
+        return cache[key]
+
     def _rigid_mp(self, k: int, j: int, t, n: int):
-        e = sp.diff(self._rigid[k - 1][j], _tau, n) / self._problem.lengths[j] ** n
-        return _compile_mp(e, (_tau,))(t)
+        return self._rigid_compiled("mp", k, j, n)(t)
 
     def _rigid_arb(self, k: int, j: int, t, n: int):
-        e = sp.diff(self._rigid[k - 1][j], _tau, n) / self._problem.lengths[j] ** n
-        return _compile_arb(e, (_tau,))(t)
+        return self._rigid_compiled("arb", k, j, n)(t)
 
 
 def _mpq(r) -> mpmath.mpf:

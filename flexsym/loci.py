@@ -1,14 +1,21 @@
-"""Zero loci of the n-mode beam as the sensor moves: branches and events.
+"""Zero loci as the sensor moves: branches and events, for the beam and for any structure.
 
 Theorem 3.1 of [Thesis]_ describes how the zeros of (3.7) move as x_j goes
 from 0 to L.  This module tracks them (every sample certified by
 :func:`flexsym.zeros.zeros`) as continuous, labelled branches and locates the
-events to ≥ 10 digits:
+events to ≥ 10 digits.  Every function takes the dissertation's beam (a
+:class:`flexsym.model.Beam` and a number of modes n) or any
+:class:`flexsym.family.PlantFamily` — the modal model of a structure with a fixed
+actuator and the sensor moving along it (:func:`flexsym.family.structure_family`,
+:func:`flexsym.family.fem_family`); the event logic is the same for both, the family
+supplies its secular form:
 
-* ``"zero at infinity"`` — Σ K_i(x) = 1: a zero passes through ∞ from the
+* ``"zero at infinity"`` — Σ K_i(x) = 1 (for a modal family: Σ K_k(x) = 0, the
+  numerator's leading coefficient): a zero passes through ∞ from the
   imaginary axis to the real axis (Theorem 3.1 part 3);
 * ``"pole crossing"`` — an imaginary-axis zero passes an invariant pole
-  (a pole–zero cancellation at that x);
+  (a pole–zero cancellation at that x; for a modal family the residue of that pole
+  vanishes, and a zero may also pass through the rigid-body pole s = 0);
 * ``"collision"`` — two real λ-roots meet and leave into the complex plane
   (or a complex pair returns to the real axis);
 * ``"first NMP"`` — the smallest x with a zero in the open right half plane.
@@ -25,7 +32,6 @@ References
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 from typing import Callable
 
@@ -33,8 +39,9 @@ import numpy as np
 
 from . import _validate
 from .errors import CertificationError
-from .model import Beam, BeamModel, modal_balls, sensor_gains
-from .zeros import ZeroSet, approximate_roots, gain_sum, poles, zeros
+from .family import BeamFamily, PlantFamily, as_family
+from .model import Beam
+from .zeros import ZeroSet
 
 __all__ = [
     "Event",
@@ -53,6 +60,13 @@ EVENT_KINDS = ("zero at infinity", "pole crossing", "collision", "first NMP")
 
 MAX_POINTS = 20000
 """Largest number of initial samples of :func:`track_loci` (each is a certified zero set)."""
+
+_NODE_STEP = 1e-6
+"""Where a family vanishes identically at an end (every mode has a node there, e.g. a
+displacement sensor at a clamped end), samples are taken 1e-6 L inside: the mode shapes
+vanish like (x/L)^k there (k ≤ 2 for w, w' fixed), and their float64 values (absolute error
+~1e-16) must keep a relative accuracy (~1e-4 at k = 2) good enough to start the
+certificate's Newton iteration."""
 
 
 @dataclass(frozen=True)
@@ -77,10 +91,14 @@ class Event:
 
 @dataclass
 class Loci:
-    """Tracked zero branches of the n-mode beam over sensor positions.
+    """Tracked zero branches of the n-mode beam (or a plant family) over sensor positions.
 
     Attributes
     ----------
+    beam : Beam or Structure
+        What the loci are of (``family.structure``).
+    n : int
+        Number of flexible modes.
     x : (P,) array
         Sample positions (adaptively refined).
     lam : (P, n) complex array
@@ -93,6 +111,8 @@ class Loci:
     events : list of Event
     poles : (n,) array
         λ of the invariant poles (negative reals).
+    family : PlantFamily
+        The family tracked (a :class:`flexsym.family.BeamFamily` for a beam).
     """
 
     beam: Beam
@@ -103,6 +123,7 @@ class Loci:
     max_rel_radius: float
     poles: np.ndarray
     events: list[Event] = field(default_factory=list)
+    family: PlantFamily | None = None
 
     def n_nmp(self) -> np.ndarray:
         """Number of right-half-plane zeros at each sample."""
@@ -117,7 +138,7 @@ class Loci:
                  "lambda_re": [float(v) for v in self.lam[:, k].real],
                  "lambda_im": [float(v) for v in self.lam[:, k].imag],
                  "kind": [str(v) for v in self.kinds[:, k]]}
-                for k in range(self.n)],
+                for k in range(self.lam.shape[1])],
             "events": [e.__dict__ for e in self.events],
             "poles_lambda": [float(v) for v in self.poles],
             "max_rel_radius": self.max_rel_radius,
@@ -129,18 +150,22 @@ class Loci:
 # ---------------------------------------------------------------------------
 
 
-def _sample(beam: Beam, n: int, x: float) -> ZeroSet:
+def _sample(fam: PlantFamily, x: float) -> ZeroSet:
     """Certified zeros at x; a sample exactly on a double root is nudged (1e-9 L)."""
     try:
-        return zeros(beam, n, x)
+        return fam.zeros(x)
     except CertificationError:
         for dx in (1e-9, -1e-9, 1e-7, -1e-7):
-            xx = min(max(x + dx * beam.length, 0.0), beam.length)
+            xx = min(max(x + dx * fam.length, 0.0), fam.length)
             try:
-                return zeros(beam, n, xx)
+                return fam.zeros(xx)
             except CertificationError:
                 continue
         raise
+
+
+def _loci_family(loci: "Loci") -> PlantFamily:
+    return loci.family if loci.family is not None else BeamFamily(loci.beam, loci.n)
 
 
 def _match(prev: np.ndarray, new: np.ndarray, floor: float) -> tuple[np.ndarray, float]:
@@ -154,17 +179,19 @@ def _match(prev: np.ndarray, new: np.ndarray, floor: float) -> tuple[np.ndarray,
     return perm, float(cost[rows, cols].max())
 
 
-def track_loci(beam: Beam, n: int, points: int = 121, tol: float = 0.05, max_depth: int = 8,
+def track_loci(beam: Beam | PlantFamily, n: int | None = None, points: int = 121,
+               tol: float = 0.05, max_depth: int = 8,
                progress: Callable[[int, int, float], None] | None = None,
                events: bool = True) -> Loci:
     """Track the n zero branches of (3.7) for x_j from 0 to L.
 
     Parameters
     ----------
-    beam : Beam
-        The beam.
+    beam : Beam or PlantFamily
+        The beam, or any plant family (:mod:`flexsym.family`: the sensor moves along a
+        structure, the actuator stays; then one branch per zero of the family).
     n : int
-        Number of flexible modes.
+        Number of flexible modes (for a Beam; for a family None or its own ``n``).
     points : int
         Initial uniform samples (>= 2); intervals are bisected (up to
         ``max_depth`` times) until every branch moves by less than ``tol``
@@ -217,15 +244,22 @@ def track_loci(beam: Beam, n: int, points: int = 121, tol: float = 0.05, max_dep
     >>> float(gain_sum(beam, 3, loci.x[k - 1])) < 1 < float(gain_sum(beam, 3, loci.x[k]))
     True
     """
-    n = _validate.mode_number(n, "n")
+    if n is not None or not isinstance(beam, PlantFamily):
+        n = _validate.mode_number(n, "n")
     points = _validate.integer(points, "points", 2, MAX_POINTS)
-    xs0 = np.linspace(0.0, beam.length, points)
+    fam = as_family(beam, n)
+    xs0 = np.linspace(0.0, fam.length, points)
+    # an end where the family vanishes identically (a node of every mode) has no zeros:
+    # sample just inside it (never for the beam)
+    nodes = fam.vanishes(xs0)
+    xs0[nodes & (xs0 == 0)] = _NODE_STEP * fam.length
+    xs0[nodes & (xs0 == fam.length)] = fam.length * (1 - _NODE_STEP)
     # α-roots are at least ~1/ω_n² in modulus except one passing through α = 0 (a zero
     # through ∞); a floor of 0.1/ω_n² lets that one be matched by its absolute motion
-    floor = 0.1 / float(BeamModel(beam, n).omega[-1] ** 2)  # BeamModel checks the range
+    floor = fam.match_floor
     samples: list[tuple[float, ZeroSet]] = []
     for k, x in enumerate(xs0):
-        samples.append((float(x), _sample(beam, n, float(x))))
+        samples.append((float(x), _sample(fam, float(x))))
         if progress is not None:
             progress(k + 1, points, float(x))
     # adaptive refinement
@@ -241,7 +275,7 @@ def track_loci(beam: Beam, n: int, points: int = 121, tol: float = 0.05, max_dep
         perm, c = _match(za_lam, zb.lam, floor)
         if c > tol and depth < max_depth:
             xm = 0.5 * (xa + xb)
-            zm = _sample(beam, n, xm)
+            zm = _sample(fam, xm)
             mid_lam = advance(xa, za_lam, xm, zm, depth + 1)
             return advance(xm, mid_lam, xb, zb, depth + 1)
         new = zb.lam[perm]
@@ -253,9 +287,9 @@ def track_loci(beam: Beam, n: int, points: int = 121, tol: float = 0.05, max_dep
 
     for (xa, _za), (xb, zb) in zip(samples[:-1], samples[1:]):
         cur = advance(xa, cur, xb, zb, 0)
-    ps = poles(beam, n).lam.real
-    loci = Loci(beam=beam, n=n, x=np.array(out_x), lam=np.array(lam_rows),
-                kinds=np.array(kind_rows), max_rel_radius=worst, poles=np.sort(ps))
+    ps = fam.poles().lam.real
+    loci = Loci(beam=fam.structure, n=fam.n, x=np.array(out_x), lam=np.array(lam_rows),
+                kinds=np.array(kind_rows), max_rel_radius=worst, poles=np.sort(ps), family=fam)
     if events:
         loci.events = find_events(loci)
     return loci
@@ -308,22 +342,58 @@ def _certify_sign_change(g_ball: Callable, x: float, L: float) -> bool:
         return bool((glo < 0 and ghi > 0) or (glo > 0 and ghi < 0))
 
 
+def _certified_root(g_ball: Callable, x: float, L: float) -> tuple[float, bool]:
+    """(x, certified): the float64 root x of an event function, its sign change certified.
+
+    When the sign change at x(1 ± 1e-12) cannot be certified, the float64 function the
+    root was found with may be less accurate than that bracket (a mode shape's float64
+    values have an absolute error ~1e-16 of its scale, and where the function's slope is
+    small the root moves by more than 1e-12 x): x is then refined by secant steps on the
+    midpoints of the ball function itself (at ``_PREC`` bits) and certified again.  The
+    first attempt is the one the beam's events always had, so a root certified there is
+    returned unchanged.
+    """
+    import flint
+
+    if _certify_sign_change(g_ball, x, L):
+        return x, True
+    xk = x
+    with flint.ctx.workprec(_PREC):
+        for _ in range(6):
+            lo, hi = _bracket(xk, L)
+            glo, ghi = g_ball(lo), g_ball(hi)
+            den = float((ghi - glo).mid())
+            if den == 0 or hi <= lo:
+                break
+            step = float(g_ball(xk).mid()) * (hi - lo) / den
+            if not np.isfinite(step):
+                break
+            xk = min(max(xk - step, 0.0), L)
+            if _certify_sign_change(g_ball, xk, L):
+                return xk, True
+    return x, False
+
+
 def _fmt(x: float) -> str:
     return f"{x:.15g}"
 
 
-def sum_one_positions(beam: Beam, n: int, grid: int | None = None) -> list[Event]:
+def sum_one_positions(beam: Beam | PlantFamily, n: int | None = None,
+                      grid: int | None = None) -> list[Event]:
     """All x ∈ [0, L] with Σ K_i(x) = 1 (a zero at infinity, Theorem 3.1 part 3).
 
     Sign changes of Σ K_i − 1 on a grid, Brent refinement in float64, and a
-    certified sign change in ball arithmetic on x(1 ± 1e-12).
+    certified sign change in ball arithmetic on x(1 ± 1e-12).  For a modal
+    family (:class:`flexsym.family.ModalFamily`) the positions where Σ K_k(x) = 0,
+    the leading coefficient of its numerator; ``detail`` says whether the zero
+    enters or leaves the right half plane.
 
     Parameters
     ----------
-    beam : Beam
-        The beam.
+    beam : Beam or PlantFamily
+        The beam, or a plant family.
     n : int
-        Number of flexible modes.
+        Number of flexible modes (for a Beam).
     grid : int, optional
         Points of the scan on [0, L] (at least 20 n + 1 and 101; default
         4001 or that minimum).
@@ -351,16 +421,26 @@ def sum_one_positions(beam: Beam, n: int, grid: int | None = None) -> list[Event
     >>> [("above" in e.detail) == (gain_sum(beam, 3, e.xf * (1 + 1e-9)) > 1) for e in ev]
     [True, True, True]
     """
-    n = _validate.mode_number(n, "n")
-    xs = np.linspace(0, beam.length, _check_grid(grid, n, 4001))
-    f = gain_sum(beam, n, xs) - 1.0
+    return [e for e, _enters in _infinity_events(_family_of(beam, n), grid)]
+
+
+def _family_of(beam, n) -> PlantFamily:
+    """The family of a public call: ``n`` checked first (as the beam functions always did)."""
+    if n is not None or not isinstance(beam, PlantFamily):
+        n = _validate.mode_number(n, "n")
+    return as_family(beam, n)
+
+
+def _infinity_events(fam: PlantFamily, grid: int | None) -> list[tuple[Event, bool]]:
+    """The zero-at-infinity events with, for each, whether a zero enters the RHP there."""
+    xs = np.linspace(0, fam.length, _check_grid(grid, fam.n, 4001))
+    f = fam.infinity_value(xs)
     out = []
     for k in np.nonzero(np.sign(f[:-1]) * np.sign(f[1:]) < 0)[0]:
-        root = _locate(lambda x: float(gain_sum(beam, n, x)) - 1.0, xs[k], xs[k + 1])
-        ok = _certify_sign_change(lambda xb: sum(sensor_gains(beam, n, xb, _PREC)) - 1, root,
-                                  beam.length)
-        direction = "above 1 (a zero enters the RHP through ∞)" if f[k] < 0 else "back below 1"
-        out.append(Event("zero at infinity", _fmt(root), f"Σ K_i = 1; Σ K_i goes {direction}", ok))
+        root = _locate(lambda x: float(fam.infinity_value(x)), xs[k], xs[k + 1])
+        root, ok = _certified_root(fam.infinity_ball, root, fam.length)
+        detail, enters = fam.infinity_detail(root, f[k])
+        out.append((Event("zero at infinity", _fmt(root), detail, ok), enters))
     return out
 
 
@@ -402,42 +482,53 @@ def pole_crossings(loci: Loci) -> list[Event]:
     >>> all(gap(e.xf) < 1e-10 for e in ev)
     True
     """
-    beam, n = loci.beam, loci.n
-    model = BeamModel(beam, n)
-    w2 = model.omega**2
+    fam = _loci_family(loci)
     out = []
-    ps = sorted(poles(beam, n, prec=_PREC).zeros, key=lambda z: -z.mid.real)
-    w2b = None
-    for k, pz in enumerate(ps):
-        p2 = -pz.mid.real
-        g = (lambda p2: lambda x: 1.0 + p2 * float(np.sum(model.gains(x) / (w2 - p2))))(p2)
-        for b in range(n):
+    for pole in fam.crossing_poles():
+        p2 = pole.p2
+        for b in range(loci.lam.shape[1]):
             col = loci.lam[:, b]
-            d = np.where(loci.kinds[:, b] == "imaginary-axis", col.real + p2, np.nan)
+            if pole.rigid:  # s = 0: a real λ-root changes sign (jω-axis ↔ real axis)
+                d = np.where(loci.kinds[:, b] != "complex (quadruple)", col.real, np.nan)
+            else:
+                d = np.where(loci.kinds[:, b] == "imaginary-axis", col.real + p2, np.nan)
             sgn = np.sign(d)
             for j in np.nonzero((sgn[:-1] * sgn[1:]) < 0)[0]:
-                try:
-                    root = _locate(g, loci.x[j], loci.x[j + 1])
-                except ValueError:
+                root = _locate_near(pole.value, loci.x, j)
+                if root is None:
                     continue
-                if w2b is None:
-                    w2b = modal_balls(beam, n, _PREC)[0]
-                pb = -pz.lam.real
-
-                def gb(xb, pb=pb):
-                    K = sensor_gains(beam, n, xb, _PREC)
-                    return 1 + pb * sum(kk / (w - pb) for kk, w in zip(K, w2b))
-
-                ok = _certify_sign_change(gb, root, beam.length)
-                up = "upward" if d[j] > 0 else "downward"
-                out.append(Event("pole crossing", _fmt(root),
-                                 f"zero z{b + 1} crosses pole p{k + 1} = j{math.sqrt(p2):.6g} "
-                                 f"({up} along the jω-axis)", ok, lam=f"{-p2:.12g}"))
+                root, ok = _certified_root(pole.ball, root, fam.length)
+                if pole.rigid:
+                    way = ("from the real axis onto the jω-axis" if d[j] > 0
+                           else "from the jω-axis onto the real axis")
+                    detail = f"zero z{b + 1} passes through the pole {pole.label}, {way}"
+                else:
+                    up = "upward" if d[j] > 0 else "downward"
+                    detail = f"zero z{b + 1} crosses pole {pole.label} ({up} along the jω-axis)"
+                out.append(Event("pole crossing", _fmt(root), detail, ok,
+                                 lam="0" if pole.rigid else f"{-p2:.12g}"))
     return out
 
 
-def _n_complex(beam: Beam, n: int, x: float) -> int:
-    zs = zeros(beam, n, x)
+def _locate_near(f: Callable[[float], float], xs: np.ndarray, j: int) -> float | None:
+    """Root of f in [xs[j], xs[j+1]], where a branch changed sign; None if f has none there.
+
+    When the crossing is at a sample itself (to rounding, e.g. x = 1/3 on a grid of
+    thirds), the float signs of f and of the branch may disagree at that sample: the
+    neighbouring interval on either side is tried as well.
+    """
+    for a, b in ((j, j + 1), (j - 1, j + 1), (j, j + 2)):
+        if a < 0 or b >= len(xs):
+            continue
+        try:
+            return _locate(f, xs[a], xs[b])
+        except ValueError:
+            continue
+    return None
+
+
+def _n_complex(fam: PlantFamily, x: float) -> int:
+    zs = fam.zeros(x)
     return sum(z.kind == "complex (quadruple)" for z in zs.zeros)
 
 
@@ -488,7 +579,7 @@ def collisions(loci: Loci) -> list[Event]:
     ({'imaginary-axis': 0, 'real (NMP pair)': 3, 'complex (quadruple)': 0},
      {'imaginary-axis': 0, 'real (NMP pair)': 1, 'complex (quadruple)': 2})
     """
-    beam, n = loci.beam, loci.n
+    fam = _loci_family(loci)
     out = []
     real = loci.kinds != "complex (quadruple)"
     for j in range(len(loci.x) - 1):
@@ -505,26 +596,27 @@ def collisions(loci: Loci) -> list[Event]:
                     continue
                 used |= {a, b}
                 lam0 = 0.5 * (loci.lam[side, a] + loci.lam[side, b]).real
-                x, lam, ok = _refine_collision(beam, n, loci.x[j], loci.x[j + 1], lam0)
+                x, lam, ok = _refine_collision(fam, loci.x[j], loci.x[j + 1], lam0)
                 where = "jω-axis" if lam0 < 0 else "real s-axis"
                 out.append(Event("collision", _fmt(x), f"z{a + 1}, z{b + 1} meet on the {where} and "
                                  f"{word}", ok, lam=f"{lam:.12g}"))
     return out
 
 
-def _refine_collision(beam, n, xa, xb, lam0):
+def _refine_collision(fam: PlantFamily, xa, xb, lam0):
     from scipy.optimize import fsolve
 
-    model = BeamModel(beam, n)
-    w2 = model.omega**2
+    w2 = fam.w
+    shift = fam.shift
 
     def F(v):
+        # the secular function c + Σ g_i w_i/(μ + w_i), μ = λ + σ, and its λ-derivative
         lam, x = v
-        x = min(max(x, 0.0), beam.length)
-        K = model.gains(x)
-        d = lam + w2
+        x = min(max(x, 0.0), fam.length)
+        c, K = fam.secular(x)
+        d = (lam + shift) + w2
         scale = abs(lam)
-        return [1 - K.sum() + np.sum(K * w2 / d), -np.sum(K * w2 / d**2) * scale]
+        return [c + np.sum(K * w2 / d), -np.sum(K * w2 / d**2) * scale]
 
     sol, _info, _ier, _msg = fsolve(F, [lam0, 0.5 * (xa + xb)], full_output=True, xtol=1e-15)
     lam, x = float(sol[0]), float(sol[1])
@@ -532,9 +624,9 @@ def _refine_collision(beam, n, xa, xb, lam0):
     width = abs(xb - xa)
     # the solver's own flag is not needed: the certificate below decides
     if min(xa, xb) - width <= x <= max(xa, xb) + width:
-        lo, hi = _bracket(x, beam.length)
+        lo, hi = _bracket(x, fam.length)
         try:
-            ok = abs(_n_complex(beam, n, lo) - _n_complex(beam, n, hi)) == 2
+            ok = abs(_n_complex(fam, lo) - _n_complex(fam, hi)) == 2
         except CertificationError:
             ok = False
     return x, lam, ok
@@ -542,10 +634,11 @@ def _refine_collision(beam, n, xa, xb, lam0):
 
 def find_events(loci: Loci) -> list[Event]:
     """All events of the loci, sorted by position."""
-    ev = sum_one_positions(loci.beam, loci.n)
+    fam = _loci_family(loci)
+    ev = sum_one_positions(fam)
     ev += pole_crossings(loci)
     ev += collisions(loci)
-    first = nmp_onset(loci.beam, loci.n)
+    first = nmp_onset(fam)
     if first is not None:
         ev.append(first)
     return sorted(ev, key=lambda e: (e.xf, EVENT_KINDS.index(e.kind)))
@@ -582,7 +675,8 @@ def _first_failure(xs: np.ndarray, flagged: np.ndarray, failed: Callable[[float]
     return a, b, b - a <= _REL * b
 
 
-def nmp_onset(beam: Beam, n: int, grid: int | None = None) -> Event | None:
+def nmp_onset(beam: Beam | PlantFamily, n: int | None = None,
+              grid: int | None = None) -> Event | None:
     """First x at which a non-minimum-phase zero appears (None if never on [0, L]).
 
     The float64 stage is scanned on a grid over [0, x₁] (x₁ the first upward
@@ -591,14 +685,16 @@ def nmp_onset(beam: Beam, n: int, grid: int | None = None) -> Event | None:
     width 1e-12 with no right-half-plane zero at its left end and one at its
     right end.  A zero can enter the right half plane only through ∞
     (Σ K_i = 1) or by a collision of two imaginary-axis zeros, because
-    a_n(0) = Π ω_i² ≠ 0; the mechanism is reported.
+    a_n(0) = Π ω_i² ≠ 0; the mechanism is reported.  For a modal family with a
+    rigid-body mode a third way exists: through s = 0, where the rigid-body residue
+    vanishes (N(0) = K_0 Π ω_k²).
 
     Parameters
     ----------
-    beam : Beam
-        The beam.
+    beam : Beam or PlantFamily
+        The beam, or a plant family.
     n : int
-        Number of flexible modes.
+        Number of flexible modes (for a Beam).
     grid : int, optional
         Points of the float64 scan (at least 20 n + 1 and 101; default 3001
         or that minimum).
@@ -628,15 +724,16 @@ def nmp_onset(beam: Beam, n: int, grid: int | None = None) -> Event | None:
     >>> zeros(beam, 5, e.xf * (1 - 1e-6)).n_nmp, zeros(beam, 5, e.xf * (1 + 1e-6)).n_nmp
     (0, 1)
     """
-    n = _validate.mode_number(n, "n")
-    grid = _check_grid(grid, n, 3001)
-    m = BeamModel(beam, n)
-    # the onset is at or before the first upward passage of Σ K_i through 1, which a cheap
-    # fine scan of Σ K_i finds: only [0, that x] needs the eigenvalue scan
-    ups = [e for e in sum_one_positions(beam, n) if "above" in e.detail]
-    top = min(beam.length, ups[0].xf * (1 + 1e-9)) if ups else beam.length
+    fam = _family_of(beam, n)
+    grid = _check_grid(grid, fam.n, 3001)
+    # the onset is at or before the first upward passage of Σ K_i through 1 (the first
+    # passage of a zero into the RHP through ∞), which a cheap fine scan of Σ K_i finds:
+    # only [0, that x] needs the eigenvalue scan
+    ups = [e for e, enters in _infinity_events(fam, None) if enters]
+    top = min(fam.length, ups[0].xf * (1 + 1e-9)) if ups else fam.length
     xs = np.linspace(0, top, grid)
-    lam = approximate_roots(m.omega**2, m.gains(xs))
+    xs = xs[~fam.vanishes(xs)]  # a family may vanish identically at an end (no zeros there)
+    lam = fam.approx(xs)
     off = ~np.isfinite(lam).all(axis=1) | ((lam.real > 0) | (np.abs(lam.imag) > 1e-9 * np.abs(lam))).any(axis=1)
     idx = np.nonzero(off)[0]
     if idx.size == 0:
@@ -644,19 +741,33 @@ def nmp_onset(beam: Beam, n: int, grid: int | None = None) -> Event | None:
 
     def certified_nmp(x):
         try:
-            return zeros(beam, n, x).n_nmp > 0
+            return fam.zeros(x).n_nmp > 0
         except CertificationError:  # 1 − Σ K_i = 0 to rounding (a zero at ∞): not decidable
             return None
 
+    if idx[0] == 0 and xs[0] > 0 and fam.vanishes(np.zeros(1))[0]:
+        # x = 0 is a node of every mode (P ≡ 0 there) and the zeros just beyond it are
+        # already non-minimum-phase: they are so from x = 0+ on
+        x0 = _NODE_STEP * fam.length
+        if certified_nmp(x0) and certified_nmp(float(xs[0])):
+            return Event("first NMP", _fmt(0.0), "a right-half-plane zero for every x > 0 "
+                         "(x = 0 is a node of every mode, P ≡ 0 there); certified at "
+                         f"x = {x0:.3g} and {float(xs[0]):.15g}", True)
+    elif idx[0] == 0 and xs[0] == 0 and certified_nmp(0.0):
+        # a family with right-half-plane zeros at the base itself (never the beam, which
+        # is interlaced there: Lemma 3.1)
+        return Event("first NMP", _fmt(0.0), "a right-half-plane zero already at x = 0 "
+                     "(certified)", True)
+
     a, b, certified = _first_failure(xs, idx, certified_nmp, "NMP onset", 0.0)
     x = 0.5 * (a + b)
-    s_a, s_b = gain_sum(beam, n, a) - 1, gain_sum(beam, n, b) - 1
-    how = "a zero through ∞ (Σ K_i = 1)" if s_a < 0 <= s_b else "a collision of two jω-axis zeros"
+    how = fam.onset_mechanism(a, b)
     return Event("first NMP", _fmt(x), f"first right-half-plane zero, by {how}; certified bracket "
                  f"[{a:.15g}, {b:.15g}]", certified)
 
 
-def interlacing_range(beam: Beam, n: int, grid: int | None = None) -> float:
+def interlacing_range(beam: Beam | PlantFamily, n: int | None = None,
+                      grid: int | None = None) -> float:
     """Largest x_d such that (3.12) holds on (0, x_d): the zeros stay interlaced.
 
     (3.12) requires −ω_{i+1}² < p_i < −ω_i² (i < n) and p_n < −ω_n²: Theorem 3.1
@@ -666,14 +777,16 @@ def interlacing_range(beam: Beam, n: int, grid: int | None = None) -> float:
     when φ_j(x) = 0.  The float64 stage is scanned on a grid; the first
     violation is bisected with certified zero sets to relative width 1e-12
     (the returned value is the midpoint of a certified bracket; grid
-    resolution L/(grid − 1)).
+    resolution L/(grid − 1)).  For a modal family the interlaced pattern is
+    Lemma 3.1's: each zero between two consecutive poles, 0 ≤ d_0 < −λ_1 < d_1 <
+    −λ_2 < … (:meth:`flexsym.family.PlantFamily.interlacing_bounds`).
 
     Parameters
     ----------
-    beam : Beam
-        The beam.
+    beam : Beam or PlantFamily
+        The beam, or a plant family.
     n : int
-        Number of flexible modes.
+        Number of flexible modes (for a Beam).
     grid : int, optional
         Points of the float64 scan on [0, L] (at least 20 n + 1 and 101;
         default 3001 or that minimum).
@@ -681,7 +794,8 @@ def interlacing_range(beam: Beam, n: int, grid: int | None = None) -> float:
     Returns
     -------
     float
-        x_d, in the beam's length unit (L when (3.12) holds on all of (0, L)).
+        x_d, in the beam's length unit (L when (3.12) holds on all of (0, L); 0 for a
+        family that vanishes at x = 0 and is not interlaced just beyond it).
 
     Examples
     --------
@@ -707,33 +821,38 @@ def interlacing_range(beam: Beam, n: int, grid: int | None = None) -> float:
     >>> abs(gain_sum(beam, 3, xd) - 1) < 1e-12
     True
     """
-    n = _validate.mode_number(n, "n")
-    grid = _check_grid(grid, n, 3001)
-    m = BeamModel(beam, n)
-    w2 = m.omega**2
+    fam = _family_of(beam, n)
+    grid = _check_grid(grid, fam.n, 3001)
+    lo, hi = fam.interlacing_bounds()
 
     def ok_rows(lam):
         real = np.isfinite(lam).all(axis=-1) & (np.abs(lam.imag) <= 1e-9 * np.abs(lam)).all(axis=-1) \
             & (lam.real < 0).all(axis=-1)
         p = np.sort(-lam.real, axis=-1)
-        return real & (p > w2).all(axis=-1) & (p[..., :-1] < w2[1:]).all(axis=-1)
+        return real & (p > lo).all(axis=-1) & (p < hi).all(axis=-1)
 
-    xs = np.linspace(0, beam.length, grid)[1:]
-    good = ok_rows(approximate_roots(w2, m.gains(xs)))
+    xs = np.linspace(0, fam.length, grid)[1:]
+    xs = xs[~fam.vanishes(xs)]
+    good = ok_rows(fam.approx(xs))
     bad = np.nonzero(~good)[0]
     if bad.size == 0:
-        return float(beam.length)
+        return float(fam.length)
 
     def holds(x):
         try:
-            zs = zeros(beam, n, x)
+            zs = fam.zeros(x)
         except CertificationError:  # a zero at infinity (Σ K_i = 1): (3.12) fails there
             return False
         if any(z.kind != "imaginary-axis" for z in zs.zeros):
             return False
         return bool(ok_rows(zs.lam[None, :])[0])
 
-    a, b, _ = _first_failure(xs, bad, lambda x: not holds(x), "interlacing", 1e-9 * beam.length)
+    floor = 1e-9 * fam.length
+    if fam.vanishes(np.zeros(1))[0]:  # x = 0 is a node of every mode: start just inside
+        floor = _NODE_STEP * fam.length
+    if bad[0] == 0 and not holds(floor):
+        return 0.0  # not interlaced anywhere near the base
+    a, b, _ = _first_failure(xs, bad, lambda x: not holds(x), "interlacing", floor)
     return 0.5 * (a + b)
 
 
@@ -820,6 +939,7 @@ def convergence_table(beam: Beam, x: float, n_values, count: int, *,
 
     from .exact import exact_zero_report
     from .model import _check_beam
+    from .zeros import zeros
 
     beam = _check_beam(beam)
     xv = _validate.position(x, beam.length)

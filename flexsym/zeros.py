@@ -25,6 +25,20 @@ of M).  The engine:
    are enclosed.  When a test fails the precision is doubled and the centres
    refined; when the maximum precision is reached, :class:`~flexsym.errors.CertificationError`
    is raised — unverified numbers are never returned.
+3. **Many positions at once** (:func:`zeros_sweep`).  The Krawczyk test in Python costs
+   milliseconds per position; the sweep certifies all positions together in numpy
+   (:mod:`flexsym._vcert`): in the form g(z) = 1 − z Σ K_k/(z + ω_k²), with rigorous
+   floating-point bounds on g(z₀), g'(z₀) and ``|g''|`` on a disk, a Rouché inequality
+   proves one zero in each of n pairwise disjoint disks around the Newton points (and
+   1 − ΣK_k ≠ 0 proves the degree), first in float64, then in extended precision.  A
+   position the vectorised test cannot decide goes to the ball-arithmetic certificate
+   above, so every returned zero is certified by one of the two; the sets for the
+   vectorised positions are materialised lazily.
+
+Any structure, not only the beam: :func:`zeros`, :func:`zeros_sweep`, :func:`poles` and
+:func:`gain_sum` also take a :class:`flexsym.family.PlantFamily` (``n`` None) — the modal
+model of a structure with the sensor moving along it — and then certify its zeros by
+the family's own numerator in the same secular form.
 
 References
 ----------
@@ -185,11 +199,25 @@ class ZeroSet:
 # ---------------------------------------------------------------------------
 
 
-def gain_sum(beam: Beam, n: int, x, exact: bool = False):
+def _family(beam, n):
+    """The :class:`flexsym.family.PlantFamily` passed where a beam is expected, else None."""
+    if isinstance(beam, Beam):
+        return None
+    from .family import PlantFamily, as_family
+
+    return as_family(beam, n) if isinstance(beam, PlantFamily) else None
+
+
+def gain_sum(beam: Beam, n: int | None, x, exact: bool = False):
     """Σ K_i(x) (float64, vectorised over x), or an arb ball when ``exact``.
 
-    Theorem 3.1 part 3 of [Thesis]_: a zero is at infinity when Σ K_i = 1.
+    Theorem 3.1 part 3 of [Thesis]_: a zero is at infinity when Σ K_i = 1.  ``beam`` may
+    be a :class:`flexsym.family.PlantFamily` (``n`` None): then Σ of its residues (for a
+    modal family a zero is at infinity when it is 0).
     """
+    fam = _family(beam, n)
+    if fam is not None:
+        return fam.gain_sum(x, exact)
     n = _validate.mode_number(n, "n")
     if exact:
         import flint
@@ -205,7 +233,8 @@ def gain_sum(beam: Beam, n: int, x, exact: bool = False):
 # ---------------------------------------------------------------------------
 
 
-def approximate_roots(omega2: np.ndarray, K: np.ndarray, newton_steps: int = 0) -> np.ndarray:
+def approximate_roots(omega2: np.ndarray, K: np.ndarray, newton_steps: int = 0, *,
+                      c: np.ndarray | None = None) -> np.ndarray:
     """Float64 zeros of a_n(λ) from the diagonal-plus-rank-one eigenproblem.
 
     Parameters
@@ -214,6 +243,11 @@ def approximate_roots(omega2: np.ndarray, K: np.ndarray, newton_steps: int = 0) 
         ω_i².
     K : (..., n) array
         Gains K_i, any leading batch shape.
+    c : (...) array, optional
+        The constant of the secular function c + Σ K_i ω_i²/(λ + ω_i²); default 1 − ΣK_i
+        (then its zeros are those of a_n).  Any other c gives the zeros of
+        c Π(λ + ω_i²) + Σ K_i ω_i² Π_{j≠i}(λ + ω_j²), the shifted modal numerator of
+        :class:`flexsym.family.ModalFamily`.
 
     newton_steps : int
         Optional float64 Newton polish on the secular function.  Off by default:
@@ -229,7 +263,8 @@ def approximate_roots(omega2: np.ndarray, K: np.ndarray, newton_steps: int = 0) 
     """
     omega2 = np.asarray(omega2, dtype=float)
     K = np.asarray(K, dtype=float)
-    c = 1.0 - K.sum(axis=-1)
+    c = 1.0 - K.sum(axis=-1) if c is None else np.broadcast_to(np.asarray(c, dtype=float),
+                                                              K.shape[:-1])
     w = np.sqrt(omega2)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         A = np.zeros(K.shape + (K.shape[-1],))
@@ -465,12 +500,15 @@ def _zero_set(n, x, poly, approx, rel_radius, prec, rebuild) -> ZeroSet:
     return ZeroSet(n=n, x=float(x), zeros=tuple(zs), leading=lead, prec=used)
 
 
-def zeros(beam: Beam, n: int, x: float, rel_radius: float = 1e-12, prec: int = 128) -> ZeroSet:
+def zeros(beam: Beam, n: int | None, x: float, rel_radius: float = 1e-12,
+          prec: int = 128) -> ZeroSet:
     """All zeros of the n-mode transfer function (3.7) at sensor position x, certified.
 
     Parameters
     ----------
-    beam : Beam
+    beam : Beam or PlantFamily
+        The beam, or any plant family (:mod:`flexsym.family`: a structure's modal model
+        with the sensor at x; then ``n`` is None or the family's own).
     n : int
         Number of flexible modes.
     x : float
@@ -498,6 +536,9 @@ def zeros(beam: Beam, n: int, x: float, rel_radius: float = 1e-12, prec: int = 1
     >>> [z.kind for z in zs.zeros] == ["imaginary-axis"] * 5    # Lemma 3.1
     True
     """
+    fam = _family(beam, n)
+    if fam is not None:
+        return fam.zeros(x, rel_radius=rel_radius, prec=prec)
     beam = _check_beam(beam)
     n = _validate.mode_number(n, "n")
     x = _validate.position(x, beam.length)
@@ -592,12 +633,16 @@ def certified_zero_set(approx: Sequence[complex], rebuild: Callable, n: int | No
     return _zero_set(n, x, None, approx, rel_radius, prec, rebuild)
 
 
-def poles(beam: Beam, n: int, rel_radius: float = 1e-12, prec: int = 128) -> ZeroSet:
+def poles(beam: Beam, n: int | None, rel_radius: float = 1e-12, prec: int = 128) -> ZeroSet:
     """The invariant poles: zeros of d_n(λ) (plus the double pole s = 0, not listed).
 
     All lie on the imaginary axis (M is positive definite); returned as a
-    :class:`ZeroSet` for uniformity, with ``x`` = NaN.
+    :class:`ZeroSet` for uniformity, with ``x`` = NaN.  For a
+    :class:`flexsym.family.PlantFamily` (``n`` None): its certified poles.
     """
+    fam = _family(beam, n)
+    if fam is not None:
+        return fam.poles(rel_radius=rel_radius, prec=prec)
     n = _validate.mode_number(n, "n")
     m = BeamModel(beam, n)
     approx = approximate_roots(m.omega**2, (m.Phi**2)[None, :])[0]
@@ -680,7 +725,7 @@ class _SweepZeroSet(ZeroSet):
                              self._lead[0], self._lead[1]))
 
 
-def zeros_sweep(beam: Beam, n: int, xs: Sequence[float], rel_radius: float = 1e-12,
+def zeros_sweep(beam: Beam, n: int | None, xs: Sequence[float], rel_radius: float = 1e-12,
                 prec: int = 128, progress: Callable[[int, int, float], None] | None = None
                 ) -> list[ZeroSet]:
     """Certified zeros of (3.7) at many sensor positions, eq. (3.8) of [Thesis]_.
@@ -696,10 +741,14 @@ def zeros_sweep(beam: Beam, n: int, xs: Sequence[float], rel_radius: float = 1e-
 
     Returns one :class:`ZeroSet` per position (a lazily materialising subclass for the
     positions certified by the vectorised test).  ``progress(k, total, x)`` is called as
-    positions are finished.
+    positions are finished.  ``beam`` may be a :class:`flexsym.family.PlantFamily`
+    (``n`` None): then each position is certified by the family's own :meth:`zeros`.
     """
     from . import _vcert
 
+    fam = _family(beam, n)
+    if fam is not None:
+        return fam.zeros_sweep(xs, rel_radius=rel_radius, prec=prec, progress=progress)
     beam = _check_beam(beam)
     n = _validate.mode_number(n, "n")
     xs = np.atleast_1d(_validate.positions(xs, beam.length)).astype(float)

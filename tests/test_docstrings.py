@@ -27,6 +27,7 @@ MODULES = [
     "flexsym.leadlag",
     "flexsym.rootlocus",
     "flexsym.study",
+    "flexsym.family",
 ]
 
 _HEADER_RULE = re.compile(r"-{3,}")
