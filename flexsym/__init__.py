@@ -66,8 +66,9 @@ EXPORTS: dict[str, tuple[str, ...]] = {
     ),
     "leadlag": (
         "DepartureDerivation", "derive_departure_angles", "PlantClass", "classify_plant",
-        "classify_beam", "GeneralizedLeadLag", "theorem33_conditions", "closed_loop_poles",
-        "min_damping", "choose_gain", "DesignResult", "design_leadlag", "frequency_drop_margin",
+        "classify_beam", "structure_model", "class_plant", "plant_from_structure",
+        "GeneralizedLeadLag", "theorem33_conditions", "closed_loop_poles", "min_damping",
+        "choose_gain", "DesignResult", "design_leadlag", "frequency_drop_margin",
     ),
     "minimax": (
         "Weights", "stable_params_from_poly", "check_assumptions", "flexible_weights",
@@ -91,6 +92,9 @@ EXPORTS: dict[str, tuple[str, ...]] = {
         "gain_from_eigenstructure", "assign_observer", "place_poles_observer",
         "state_feedback_gain", "EigenstructureDesign", "PlacementResult",
         "optimal_sensor_placement", "beam_placement_problem", "derive_theorem_4_2",
+        "PLACEMENT_KINDS", "PlacementProblem", "placement_problem", "index_gradient",
+        "CertifiedPlacement", "certified_placement", "ClosedLoopStability",
+        "closed_loop_stability",
     ),
     "plots": (
         "pole_zero_plot", "loci_plot", "gain_sum_plot", "mode_shapes_plot", "convergence_plot",
