@@ -47,7 +47,7 @@ __all__ = [
     "optimal_sensor_placement",
     "beam_placement_problem",
     "derive_theorem_4_2",
-    "SENSOR_KINDS",
+    "PLACEMENT_KINDS",
     "PlacementProblem",
     "placement_problem",
     "index_gradient",
@@ -841,7 +841,7 @@ def beam_placement_problem(model, sensors: Sequence[str]):
 # --------------------------------------------------------------------------
 
 _KIND_ALIASES = {"position": "displacement", "rate": "velocity"}
-SENSOR_KINDS = ("displacement", "slope", "velocity")
+PLACEMENT_KINDS = ("displacement", "slope", "velocity")
 """Sensor kinds of :func:`placement_problem` ("position" and "rate" are aliases of
 displacement and velocity, the names of §4.2 of [Thesis]_)."""
 
@@ -900,8 +900,8 @@ def _kinds(kinds) -> tuple:
     if isinstance(kinds, str):
         kinds = (kinds,)
     out = tuple(_KIND_ALIASES.get(k, k) for k in kinds)
-    if not out or any(k not in SENSOR_KINDS for k in out):
-        raise ValueError(f"sensor kinds must be among {', '.join(SENSOR_KINDS)} (or position, "
+    if not out or any(k not in PLACEMENT_KINDS for k in out):
+        raise ValueError(f"sensor kinds must be among {', '.join(PLACEMENT_KINDS)} (or position, "
                          f"rate), got {tuple(kinds)!r}")
     return out
 
