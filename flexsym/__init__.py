@@ -107,9 +107,9 @@ EXPORTS: dict[str, tuple[str, ...]] = {
     ),
     "robust": (
         "DROP", "ZERO", "PAIR", "CharacteristicFamily", "polynomial_family", "loop_family",
-        "callable_family", "routh_count", "StabilityInterval", "StabilityBoundary",
-        "StabilityIntervals", "stability_intervals", "MapBox", "StabilityMap", "stability_map",
-        "Bound", "Margins", "margins",
+        "callable_family", "matrix_family", "observer_family", "routh_count", "StabilityInterval",
+        "StabilityBoundary", "StabilityIntervals", "stability_intervals", "MapBox",
+        "StabilityMap", "stability_map", "Bound", "Margins", "margins",
     ),
     "modal": (
         "ACTUATOR_KINDS", "SENSOR_KINDS", "MODAL_FORMAT", "Actuator", "Sensor", "ModalModel",

@@ -85,6 +85,7 @@ __all__ = [
     "loop_family",
     "callable_family",
     "matrix_family",
+    "observer_family",
     "routh_count",
     "StabilityInterval",
     "StabilityBoundary",
@@ -941,6 +942,106 @@ def matrix_family(M0, M1, parameter: str = "p", *, squared: bool = False,
     what = description or f"det(sI − M0 − {parameter}{'²' if squared else ''} M1), order {n}"
     return CharacteristicFamily(parameters=(parameter,), squared=(bool(squared),), builder=build,
                                 description=what)
+
+
+def _modal_stiffness(A: np.ndarray) -> np.ndarray:
+    """The −ω_i² entries of an undamped modal state matrix (2.26) (zero elsewhere)."""
+    n = A.shape[0]
+    pattern = np.zeros_like(A)
+    stiff = np.zeros_like(A)
+    for j in range(n // 2):
+        pattern[2 * j, 2 * j + 1] = A[2 * j, 2 * j + 1]
+        stiff[2 * j + 1, 2 * j] = A[2 * j + 1, 2 * j]
+    if n % 2 or not np.array_equal(A, pattern + stiff) or \
+            not (np.diag(A, 1)[::2] == 1).all() or (stiff > 0).any():
+        raise ValueError("the plant must be an undamped modal realisation (2.26): 2×2 blocks "
+                         "[[0, 1], [−ω², 0]] (e.g. BeamModel.state_space)")
+    return stiff
+
+
+def observer_family(plant, rom, K, L, parameter: str = "f") -> CharacteristicFamily:
+    """An observer-based controller on a modal plant, over the frequency scale f or the gain k.
+
+    The closed loop of :func:`flexsym.spillover.closed_loop_matrix` — plant
+    ẋ = A_e x + B_e u, y = C_e x (any number of sensors); controller u = −k K x̂,
+    dx̂/dt = A x̂ + B u + L (y − C x̂) built on a reduced model (A, B, C) — as a
+    :func:`matrix_family`:
+
+    * ``"f"``: ω_i → f ω_i in the plant only (the controller is fixed).  In the undamped
+      modal form (2.26) of [Thesis]_ only the −ω_i² entries of A_e depend on f (as f²);
+      B_e and C_e hold mode-shape values, which do not depend on EI.
+    * ``"k"``: the controller's gain, u = −k K x̂ (k = 1 nominal).
+
+    The family is exact in the float64 data (binary rationals).
+
+    Parameters
+    ----------
+    plant : tuple of array_like
+        (A_e, B_e, C_e), A_e undamped modal (2×2 blocks [[0, 1], [−ω_i², 0]]).
+    rom : tuple of array_like
+        (A, B, C) of the model the controller is designed on.
+    K, L : array_like
+        State-feedback gain (1 × r) and observer gain (r × m).
+    parameter : {"f", "k"}
+        The uncertain parameter.
+
+    Returns
+    -------
+    CharacteristicFamily
+
+    Raises
+    ------
+    ValueError
+        The plant is not an undamped modal realisation (for ``"f"``), or shapes disagree.
+
+    Examples
+    --------
+    A rigid body 1/s² with the full-order observer controller of itself: the closed-loop
+    poles are eig(A − BK) ∪ eig(A − LC) at k = 1 (separation principle), so {−1, −1, −2, −2}:
+
+    >>> A, B, C = [[0, 1], [0, 0]], [[0], [1]], [[1, 0]]
+    >>> K, L = [[1, 2]], [[4], [4]]
+    >>> fam = observer_family((A, B, C), (A, B, C), K, L, "k")
+    >>> np.poly([-1, -1, -2, -2]).tolist() == fam.float_coefficients(1.0).tolist()
+    True
+
+    Over k, χ = s⁴ + (2k + 4)s³ + (9k + 4)s² + 12k s + 4k (SymPy); Routh's condition
+    a₃a₂a₁ − a₁² − a₃²a₀ = 4k(50k² + 80k + 32) > 0 holds for every k > 0, and a₀ = 4k:
+
+    >>> fam.float_coefficients(2.0).tolist()
+    [1.0, 8.0, 22.0, 24.0, 8.0]
+    >>> res = stability_intervals(fam, -1, 4)
+    >>> [(float(i.lo), float(i.hi), i.stable) for i in res.intervals]
+    [(-1.0, 0.0, False), (0.0, 4.0, True)]
+    """
+    from .spillover import closed_loop_matrix
+
+    if parameter not in ("f", "k"):
+        raise ValueError(f"parameter must be 'f' or 'k', got {parameter!r}")
+    Ae, Be, Ce = (np.atleast_2d(np.asarray(M, dtype=float)) for M in plant)
+    Ar, Br, Cr = (np.atleast_2d(np.asarray(M, dtype=float)) for M in rom)
+    K = np.atleast_2d(np.asarray(K, dtype=float))
+    L = np.atleast_2d(np.asarray(L, dtype=float))
+    r = Ar.shape[0]
+    if not (Ae.shape[0] == Ae.shape[1] == Be.shape[0] == Ce.shape[1] and Be.shape[1] == 1
+            and r == Ar.shape[1] == Br.shape[0] == Cr.shape[1] == K.shape[1] == L.shape[0]
+            and K.shape[0] == 1 and Cr.shape[0] == Ce.shape[0] == L.shape[1]):
+        raise ValueError("shapes disagree: need A_e (n×n), B_e (n×1), C_e (m×n), A (r×r), "
+                         "B (r×1), C (m×r), K (1×r), L (r×m)")
+    n = Ae.shape[0]
+    if parameter == "f":
+        stiff = _modal_stiffness(Ae)
+        M0 = closed_loop_matrix((Ae - stiff, Be, Ce), (Ar, Br, Cr), K, L)
+        M1 = np.zeros_like(M0)
+        M1[:n, :n] = stiff
+        return matrix_family(M0, M1, "f", squared=True, description=(
+            f"observer controller (order {r}, {Ce.shape[0]} sensor(s)) on a modal plant of "
+            f"order {n}, frequency scale f"))
+    M0 = np.block([[Ae, np.zeros((n, r))], [L @ Ce, Ar - L @ Cr]])
+    M1 = np.block([[np.zeros((n, n)), -Be @ K], [np.zeros((r, n)), -Br @ K]])
+    return matrix_family(M0, M1, "k", description=(
+        f"observer controller (order {r}, {Ce.shape[0]} sensor(s)) on a plant of order {n}, "
+        "controller gain k"))
 
 
 # --------------------------------------------------------------------------

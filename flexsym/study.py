@@ -28,8 +28,7 @@ Study kinds
     u_i uniform in ±``frequency_pct`` %, a common scale of all frequencies (±``scale_pct``
     %), each flexible mode's damping ζ_i uniform in ``damping = [lo, hi]``, the loop gain
     (±``gain_pct`` %).  The summary is the fraction of certified stable loops with a
-    **Wilson score interval** [Wilson]_ (:func:`wilson_interval`, checked against the
-    published cases of [Newcombe]_).
+    **Wilson score interval** (:func:`wilson_interval`).
 ``grid``
     A map over sensor position x × frequency scale f (ω_i → f ω_i, the residues fixed:
     the dissertation's perturbation, as :func:`flexsym.robust.loop_family`): each cell
@@ -167,7 +166,7 @@ _STARTS = {"low", "high", "max_nfev"}
 # the confidence interval
 # ---------------------------------------------------------------------------
 def wilson_interval(successes: int, n: int, confidence: float = 0.95) -> tuple[float, float]:
-    """The Wilson score interval of a binomial proportion (Wilson, 1927).
+    """The Wilson score interval of a binomial proportion [Wilson]_.
 
     With p̂ = k/n and z the (1 + confidence)/2 quantile of the standard normal
     distribution, the interval is
@@ -194,8 +193,7 @@ def wilson_interval(successes: int, n: int, confidence: float = 0.95) -> tuple[f
 
     Examples
     --------
-    Newcombe's example (a) (Statistics in Medicine 17, 1998, Table II, method 3): 81 of
-    263, 95 %:
+    Newcombe's example (a) [Newcombe]_ (Table II, method 3): 81 of 263, 95 %:
 
     >>> lo, hi = wilson_interval(81, 263)
     >>> round(lo, 4), round(hi, 4)
@@ -1076,11 +1074,7 @@ class StudyResult:
     summary : dict
         Counts (``samples``, ``stable``, ``unstable``, ``undecided``), for a Monte Carlo
         study ``fraction_stable`` (certified stable / samples) with its Wilson interval
-        ``ci_low``, ``ci_high`` at ``confidence``, and ``nominal_rhp`` (the nominal loop);
-        for a minimax study ``solved``, ``converged``, ``success`` and
-        ``fraction_success`` with its Wilson interval.  A minimax table has the starts
-        ``x0_*``, ``solved``, ``converged``, ``lam``, ``max_deviation`` (null where the
-        solver returned nothing), ``rhp``, ``state``, ``stable`` and ``success``.
+        ``ci_low``, ``ci_high`` at ``confidence``, and ``nominal_rhp`` (the nominal loop).
     """
 
     spec: StudySpec
@@ -1090,8 +1084,8 @@ class StudyResult:
     def write(self, path: str | Path) -> Path:
         """Write the table: Parquet (``.parquet``, ``.pq``) or CSV (``.csv``).
 
-        A CSV file starts with comment lines (``#``) holding the metadata, the spec's
-        lines each prefixed by ``# spec:`` and a space.
+        A CSV file starts with ``#`` comment lines holding the metadata (the spec's
+        lines each prefixed by ``# spec: ``).
 
         Parameters
         ----------

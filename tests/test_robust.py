@@ -416,6 +416,36 @@ def test_matrix_family_of_the_beam_loop_agrees_with_loop_family(beam_intervals):
     for a, b in ((iv.lo, ref.lo), (iv.hi, ref.hi)):
         assert abs(float(a.mid()) / float(b.mid()) - 1) < 1e-9
 
+
+def test_observer_family_is_the_scaled_evaluation_model():
+    """observer_family over f against the closed loop built from scratch with
+    BeamModel(beam.frequency_scaled(f), 5) (its modes, B and C recomputed) and the same
+    observer controller on BeamModel(beam, 1): the characteristic polynomials agree to
+    float64 accuracy of numpy.poly on a 16×16 matrix (relative to the largest coefficient);
+    and over k, the family at k = 1 is the same loop."""
+    from flexsym.spillover import closed_loop_matrix
+
+    G = BeamModel(BEAM, 1).state_space([0.0])
+    rom = tuple(np.asarray(M, float) for M in (G.A, G.B, G.C))
+    K = np.asarray(control.acker(rom[0], rom[1], [-1, -2, -1 + 1j, -1 - 1j]), float)
+    K = K.reshape(1, 4)
+    L = np.asarray(control.acker(rom[0].T, rom[2].T, [-3, -4, -2 + 2j, -2 - 2j]), float)
+    L = L.reshape(4, 1)
+    plant = tuple(np.asarray(M, float) for M in
+                  (lambda E: (E.A, E.B, E.C))(MODEL.state_space([0.0])))
+    fam = robust.observer_family(plant, rom, K, L, "f")
+    for f in (0.65, 1.0, 2.5):
+        E = BeamModel(BEAM.frequency_scaled(f), 5).state_space([0.0])
+        ref = np.poly(closed_loop_matrix((E.A, E.B, E.C), rom, K, L))
+        got = fam.float_coefficients(f)
+        assert np.max(np.abs(got - ref)) <= 1e-9 * np.max(np.abs(ref)), f
+    famk = robust.observer_family(plant, rom, K, L, "k")
+    np.testing.assert_allclose(famk.float_coefficients(1.0), fam.float_coefficients(1.0),
+                               rtol=1e-12, atol=0)
+    damped = (plant[0] - 0.01 * np.eye(plant[0].shape[0]), plant[1], plant[2])
+    with pytest.raises(ValueError, match="undamped modal"):
+        robust.observer_family(damped, rom, K, L, "f")
+
 # --------------------------------------------------------------------------
 # two parameters
 # --------------------------------------------------------------------------

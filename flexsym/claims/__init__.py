@@ -37,7 +37,8 @@ __all__ = [
 ]
 
 CHAPTER_MODULES = ("ch2", "ch2_spillover", "ch3_zeros", "ch3_minimax", "ch3_minimax_hinf",
-                   "ch3_minimax_statespace", "ch3_leadlag", "ch4", "coverage", "prose")
+                   "ch3_minimax_statespace", "ch3_leadlag", "ch4", "coverage", "prose",
+                   "robust")
 """Claim modules (under :mod:`flexsym.claims`) loaded by :func:`load_all`."""
 
 
