@@ -142,3 +142,63 @@ def test_loci_json(capsys, tmp_path):
     assert len(doc["branches"]) == 2 and doc["events"]
     assert {e["kind"] for e in doc["events"]} >= {"zero at infinity", "first NMP"}
     assert all(e["certified"] for e in doc["events"])
+
+
+# ---------------------------------------------------------------------------
+# --structure (issue 13)
+# ---------------------------------------------------------------------------
+
+
+@pytest.mark.slow
+def test_zeros_structure_slewing_link_50_modes_certified(capsys):
+    """The issue's acceptance command: all 50 zeros of the slewing link at the tip certified,
+    each box substituted back into the certified numerator of the family."""
+    from flexsym.family import structure_family
+    from flexsym.structure import preset
+
+    rc, out, err = _run(capsys, "zeros", "--structure", "slewing-link", "--modes", "50", "--x",
+                        "1", "--unit", "L", "--format", "json")
+    assert rc == 0, err
+    doc = json.loads(out)
+    assert doc["structure"]["base"] == "hub" and len(doc["zeros"]) == 50
+    assert all(float(z["rel_radius"]) <= 1e-16 for z in doc["zeros"])
+    fam = structure_family(preset("slewing-link"), 50)
+    num = fam.numerator(1.0, 256)
+    with flint.ctx.workprec(256):
+        for z in doc["zeros"][:5]:
+            lam = flint.acb(flint.arb(z["lambda"]["re"]), flint.arb(z["lambda"]["im"]))
+            scale = sum(abs(c) * abs(lam) ** k for k, c in enumerate(num.coeffs()))
+            assert abs(num(lam)) < 1e-12 * scale
+
+
+def test_modes_structure_json_and_table(capsys):
+    rc, out, err = _run(capsys, "modes", "--structure", "free-free", "--count", "3", "--digits",
+                        "12", "--format", "json")
+    assert rc == 0, err
+    rows = json.loads(out)
+    # Blevins (1979), Table 8-1, free–free: β_iL = 4.73004074, 7.85320462, 10.9956078
+    assert [r["i"] for r in rows] == [1, 2, 3] and set(rows[0]) == {"i", "kL", "omega"}
+    assert [r["kL"][:10] for r in rows] == ["4.73004074", "7.85320462", "10.9956078"]
+    rc, out, _ = _run(capsys, "modes", "--structure", "thesis-3ft", "--count", "1")
+    assert rc == 0 and "1 rigid-body mode" in out and "2.365020372" in out  # sliding–free
+    assert "clamped–free" in out
+
+
+def test_structure_subcommand(capsys):
+    rc, out, err = _run(capsys, "structure", "cantilever-tip-mass", "--count", "2")
+    assert rc == 0, err
+    assert "characteristic equation" in out and "all proved" in out and "tip" in out
+
+
+@pytest.mark.parametrize("spec, word", [("nope", "neither a preset"), ("missing.toml", "not found")])
+def test_structure_bad_spec_one_line_exit_2(capsys, spec, word):
+    rc, out, err = _run(capsys, "zeros", "--structure", spec, "--modes", "2", "--x", "0.5")
+    assert rc == 2 and word in err and err.count("\n") == 1
+
+
+def test_structure_bad_toml_one_line_exit_2(capsys, tmp_path):
+    p = tmp_path / "s.toml"
+    p.write_text('[[segment]]\nlength = 1\nEI = 1\nrho = 1\nfoo = 2\n[base]\nkind = "clamped"\n'
+                 '[tip]\nkind = "free"\n')
+    rc, _out, err = _run(capsys, "modes", "--structure", str(p))
+    assert rc == 2 and "foo" in err and err.count("\n") == 1

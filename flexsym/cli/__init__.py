@@ -16,8 +16,8 @@ from ._common import CliError
 
 __all__ = ["main"]
 
-SUBCOMMANDS = ("modes", "zeros", "loci", "leadlag", "minimax", "placement", "study", "robust",
-               "reproduce")
+SUBCOMMANDS = ("modes", "structure", "zeros", "loci", "leadlag", "minimax", "placement", "study",
+               "robust", "reproduce")
 """Modules ``flexsym.cli.<name>`` whose ``register(subparsers)`` adds a subcommand."""
 
 

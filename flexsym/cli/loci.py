@@ -6,7 +6,9 @@ import json
 import sys
 
 from .. import _validate
-from ._common import beam_from_args, beam_options, output_file, progress_printer
+from ._common import beam_options, output_file, progress_printer
+from .structure import structure_option
+from .zeros import _plant
 
 MAX_MODES = 100
 """Largest --modes: every sample is a certified zero set and the events are certified too."""
@@ -22,19 +24,23 @@ def _cmd_loci(args: argparse.Namespace) -> int:
 
     n = _validate.integer(args.modes, "--modes", 1, MAX_MODES)
     points = _validate.integer(args.points, "--points", 2, MAX_POINTS)
-    beam = beam_from_args(args)
+    plant, beam, note = _plant(args, n)
     plot = output_file(args.plot, "--plot", ".png")
     progress = None if args.quiet else progress_printer(unit="sample")
-    loci = track_loci(beam, n, points=points,
+    loci = track_loci(plant, n if plant is beam else None, points=points,
                       progress=(lambda k, tot, x: progress(k, tot, f"x = {x:.4g}")) if progress else None)
     doc = loci.to_dict()
     doc["unit"] = beam.unit
+    if note:
+        doc["model"] = note
     if args.format == "json":
         json.dump(doc, sys.stdout, ensure_ascii=False)
         sys.stdout.write("\n")
     else:
         print(f"{beam.name}, n = {n}: {len(loci.x)} certified samples "
               f"(max relative radius {loci.max_rel_radius:.1e}); events:")
+        if note:
+            print(f"model: {note}")
         for e in loci.events:
             print(f"  x = {e.x:<18} {e.kind:<17} {e.detail}{'' if e.certified else ' (NOT certified)'}")
     if plot:
@@ -57,4 +63,5 @@ def register(subparsers) -> None:
     lo.add_argument("--plane", choices=("s", "lambda"), default="s")
     lo.add_argument("--quiet", action="store_true", help="no progress bar")
     beam_options(lo)
+    structure_option(lo)
     lo.set_defaults(func=_cmd_loci)

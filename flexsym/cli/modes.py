@@ -6,7 +6,8 @@ import json
 import sys
 
 from .. import _validate
-from ._common import progress_printer
+from ._common import CliError, progress_printer
+from .structure import structure_option
 
 __all__ = ["register"]
 
@@ -20,12 +21,51 @@ MAX_START = 10**9
 """Largest --start (k_i L for any i is well conditioned; this bounds the output width)."""
 
 
+MAX_STRUCTURE_MODES = 2000
+"""Largest --start + --count − 1 with --structure (every natural mode is certified in ball
+arithmetic and counted by Wittrick–Williams; ~10 ms each)."""
+
+
+def _cmd_structure_modes(args: argparse.Namespace, start: int, count: int, digits: int) -> int:
+    """The natural modes of ``--structure``: i (flexible, from 1), β_iL and ω_i."""
+    import mpmath
+
+    from ..eigenmodes import natural_modes
+    from .structure import THESIS_PRESET, structure_from_arg
+
+    if start + count - 1 > MAX_STRUCTURE_MODES:
+        raise CliError(f"--start + --count - 1 = {start + count - 1} exceeds "
+                       f"{MAX_STRUCTURE_MODES} with --structure")
+    s = structure_from_arg(args.structure)
+    modes = natural_modes(s, start + count - 1, digits=max(digits, 15))
+    with mpmath.workdps(digits):
+        rows = [{"i": i, "kL": mpmath.nstr(modes.kL[i - 1], digits),
+                 "omega": mpmath.nstr(modes.omega[i - 1], digits)}
+                for i in range(start, start + count)]
+    if args.format == "json":
+        json.dump(rows, sys.stdout, indent=1)
+        sys.stdout.write("\n")
+        return 0
+    print(f"{s.name}: natural modes (base {s.base.kind}, tip {s.tip.kind}); "
+          f"{modes.rigid_body_modes} rigid-body mode(s) (ω = 0) not listed")
+    if args.structure == THESIS_PRESET:
+        print("(the dissertation's n-mode model expands in the assumed clamped–free basis "
+              "instead: flexsym modes without --structure)")
+    w = digits + 8
+    print(f"{'i':>6}  {'beta_i L':<{w}} {'omega_i':<{w}}")
+    for r in rows:
+        print(f"{r['i']:>6}  {r['kL']:<{w}} {r['omega']:<{w}}")
+    return 0
+
+
 def _cmd_modes(args: argparse.Namespace) -> int:
     from ..modes import mode_constants
 
     count = _validate.integer(args.count, "--count", 1, MAX_COUNT)
     start = _validate.integer(args.start, "--start", 1, MAX_START)
     digits = _validate.integer(args.digits, "--digits", 1, MAX_DIGITS)
+    if args.structure is not None:
+        return _cmd_structure_modes(args, start, count, digits)
     progress = None
     if count * digits * digits > PROGRESS_WORK and not args.quiet:
         show = progress_printer(unit="mode")
@@ -58,4 +98,5 @@ def register(subparsers) -> None:
                    help=f"significant digits (1 to {MAX_DIGITS}; default 15)")
     m.add_argument("--format", choices=("json", "table"), default="table")
     m.add_argument("--quiet", action="store_true", help="no progress bar")
+    structure_option(m)
     m.set_defaults(func=_cmd_modes)

@@ -7,6 +7,7 @@ import sys
 
 from .. import _validate
 from ._common import beam_from_args, beam_options, output_file, upper_str
+from .structure import structure_option
 
 __all__ = ["register"]
 
@@ -38,6 +39,33 @@ def _rel(box):
         return flint.arb(box.rad()) / abs(box).lower()
 
 
+def _plant(args: argparse.Namespace, n: int):
+    """(plant, thing with .position/.name/.unit, note): the beam, or a structure's family.
+
+    ``--structure thesis-3ft`` is the dissertation's beam itself (its n-mode assumed-modes
+    model, as without --structure); any other structure gives the modal family of its
+    natural modes, driven by its base (hub torque, base force) or else by a force at the
+    tip, the displacement sensed at x.
+    """
+    if getattr(args, "structure", None) is None:
+        beam = beam_from_args(args)
+        return beam, beam, None
+    from ..family import structure_family
+    from .structure import ASSUMED_MODES, THESIS_PRESET, _no_beam_options, structure_from_arg
+
+    _no_beam_options(args)
+    if args.structure == THESIS_PRESET:
+        from ..thesis import beam_3ft
+
+        beam = beam_3ft()
+        return beam, beam, ASSUMED_MODES
+    st = structure_from_arg(args.structure)
+    fam = structure_family(st, n)
+    note = (f"natural modes of the structure ({fam.rigid_body_modes} rigid-body), "
+            f"{fam.actuator.kind} at x = {fam.actuator.x:g}, {fam.sensor} sensed at x")
+    return fam, st, note
+
+
 def _cmd_zeros(args: argparse.Namespace) -> int:
 
     from ..zeros import poles, zeros
@@ -46,17 +74,26 @@ def _cmd_zeros(args: argparse.Namespace) -> int:
 
     n = _validate.integer(args.modes, "--modes", 1, MAX_MODES)
     digits = _validate.integer(args.digits, "--digits", 1, MAX_DIGITS)
-    beam = beam_from_args(args)
+    plant, beam, note = _plant(args, n)
     x = beam.position(args.x, args.unit)
     plot = output_file(args.plot, "--plot", ".png")
     # one digit more than printed: the midpoints' printed digits are then within ~0.6 unit
     # of the last digit of the truth (the radius is printed beside them)
     rel = flint.arb(10) ** (-max(12, digits + 1))
     prec = max(128, int(3.33 * digits) + 40)
-    zs = zeros(beam, n, x, rel_radius=rel, prec=prec)
-    ps = poles(beam, n, rel_radius=rel, prec=prec)
-    doc = {"beam": {"length": beam.length, "EI": beam.EI, "rho": beam.rho, "unit": beam.unit,
-                    "name": beam.name},
+    zs = zeros(plant, None if plant is not beam else n, x, rel_radius=rel, prec=prec)
+    ps = poles(plant, None if plant is not beam else n, rel_radius=rel, prec=prec)
+    rigid = 1 if plant is beam else int(plant.rigid_body_modes > 0)
+    if plant is beam:
+        what = {"beam": {"length": beam.length, "EI": beam.EI, "rho": beam.rho,
+                         "unit": beam.unit, "name": beam.name}}
+    else:
+        st = plant.structure
+        what = {"structure": {"name": st.name, "unit": st.unit, "length": st.length,
+                              "base": st.base.kind, "tip": st.tip.kind,
+                              "actuator": plant.actuator.kind, "sensor": plant.sensor,
+                              "rigid_body_modes": plant.rigid_body_modes}}
+    doc = {**what,
            "modes": n, "x": x, "unit": beam.unit,
            "leading_coefficient": zs.leading.str(12), "n_nmp": zs.n_nmp,
            "certified_precision_bits": zs.prec,
@@ -64,13 +101,17 @@ def _cmd_zeros(args: argparse.Namespace) -> int:
            "poles": [_zero_json(p, digits) for p in ps.zeros] + [
                {"lambda": {"re": "0", "im": "0"}, "s": {"re": "0", "im": "0"}, "radius": "0",
                 "s_radius": "0", "rel_radius": "0",
-                "kind": "double pole at s = 0 (rigid body, exact)"}]}
+                "kind": "double pole at s = 0 (rigid body, exact)"}] * rigid}
+    if note:
+        doc["model"] = note
     if args.format == "json":
         json.dump(doc, sys.stdout, indent=1, ensure_ascii=False)
         sys.stdout.write("\n")
     else:
         print(f"{beam.name}, n = {n} modes, sensor at x = {x:g} {beam.unit}: "
               f"{zs.n_nmp} right-half-plane zeros; certified at {zs.prec} bits")
+        if note:
+            print(f"model: {note}")
         print(f"{'kind':<22} {'lambda = s^2':<44} {'s (principal root)':<44} rel.radius")
         for z in doc["zeros"]:
             lam = f"{z['lambda']['re']} + {z['lambda']['im']}j"
@@ -101,4 +142,5 @@ def register(subparsers) -> None:
     z.add_argument("--format", choices=("json", "table"), default="table")
     z.add_argument("--plot", metavar="FILE", help="save the pole-zero pattern")
     beam_options(z)
+    structure_option(z)
     z.set_defaults(func=_cmd_zeros)

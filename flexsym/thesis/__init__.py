@@ -20,7 +20,8 @@ import functools
 import re
 from pathlib import Path
 
-__all__ = ["THESIS", "available", "numbered_equations", "cited_equations", "beam_3ft"]
+__all__ = ["THESIS", "available", "numbered_equations", "cited_equations", "beam_3ft",
+           "structure_3ft"]
 
 THESIS = Path(__file__).resolve().parents[3] / "shared" / "seeds" / "000_42def49a44f32580.txt"
 """Where a source checkout keeps the text (``../shared/seeds`` beside the project)."""
@@ -93,3 +94,33 @@ def beam_3ft():
 
     return Beam.from_reduced_model(BEAM_LENGTH_FT, P4_EXAMPLE_3_3.gain, P4_EXAMPLE_3_3.zero_sq,
                                    name="3 ft aluminium beam", unit="ft")
+
+
+def structure_3ft():
+    """The 3 ft beam of :func:`beam_3ft` as a :class:`flexsym.structure.Structure`.
+
+    Fig. 2.1 of [Thesis]_: one uniform segment (the calibrated EI and ρ), a translating
+    base of mass M = 0 driven by a force (slope clamped), a free tip.  Its *natural*
+    modes (:func:`flexsym.eigenmodes.natural_modes`) are the sliding–free ones; the
+    dissertation's n-mode model instead expands in the clamped–free basis (2.16)–(2.18)
+    (assumed modes, :class:`flexsym.model.BeamModel`).  The command line's preset
+    ``thesis-3ft``.
+
+    Returns
+    -------
+    flexsym.structure.Structure
+
+    Examples
+    --------
+    >>> s = structure_3ft()
+    >>> b = beam_3ft()
+    >>> (s.length, s.segments[0].EI, s.segments[0].rho) == (b.length, b.EI, b.rho)
+    True
+    >>> s.base.kind, s.base.mass, s.tip.kind, s.unit
+    ('translating', 0.0, 'free', 'ft')
+    """
+    from ..structure import End, Segment, Structure
+
+    b = beam_3ft()
+    return Structure((Segment(b.length, b.EI, b.rho),), End("translating"), End("free"),
+                     name=b.name, unit=b.unit)
