@@ -64,8 +64,8 @@ class Design:
         Identifier and a readable name.
     tested : float
         The frequency scale the text tests (0.7, 0.75 or 0.65).
-    text_stable : bool
-        What the text says of the loop at ``tested``.
+    text_stable : bool or None
+        What the text says of the loop at ``tested`` (None: the text does not test it).
     kind : str
         ``"siso"`` (plant × compensator) or ``"observer"`` (observer-based controller).
     data : tuple
@@ -76,7 +76,7 @@ class Design:
     key: str
     label: str
     tested: float
-    text_stable: bool
+    text_stable: bool | None
     kind: str
     data: tuple
 
@@ -160,7 +160,8 @@ def _build(key: str) -> Design:
         ctrl = _printed_minimax(tau) if printed else _computed_minimax(tau)
         table = "Table 3.2" if tau == (0.5, 0.1) else "Tables 3.2–3.3"
         return Design(key, f"minimax τ = {tau} ({'printed' if printed else 'computed'}, "
-                      f"{table})", 0.7, tau == (1.6, 0.04), "siso", (ctrl, 0.0))
+                      f"{table})", 0.7, True if tau == (1.6, 0.04) else None, "siso",
+                      (ctrl, 0.0))
     if key == "3.3-statespace":
         from .ch3_minimax_statespace import fit_statespace_design, observer_controller_gains
 
