@@ -7,8 +7,10 @@ every mode's frequency and damping is uncertain, or where in the (sensor positio
 frequency scale) plane the loop is stable.  Every sample's stability is *certified*:
 the closed-loop characteristic polynomial χ = d_P d_C + k n_P n_C is formed in exact
 rational arithmetic from the sample's float64 data (every float64 is a binary
-rational) and its right-half-plane roots are counted by Routh's array in exact
-arithmetic (:func:`flexsym.robust.routh_count`).  A sample whose Routh array meets an
+rational) and its right-half-plane roots are counted by Routh's array
+(:func:`flexsym.robust.routh_count`): in 128-bit ball arithmetic on balls enclosing the
+exact coefficients (this decides almost every sample, about 4x faster), in exact rational
+arithmetic where a first-column ball contains 0.  A sample whose Routh array meets an
 exact zero in its first column (a root on the imaginary axis, or Routh's singular case)
 is recorded as *undecided* — except χ(0) = 0, which proves a root at s = 0 (not
 asymptotically stable: unstable).
@@ -28,7 +30,8 @@ Study kinds
     u_i uniform in ±``frequency_pct`` %, a common scale of all frequencies (±``scale_pct``
     %), each flexible mode's damping ζ_i uniform in ``damping = [lo, hi]``, the loop gain
     (±``gain_pct`` %).  The summary is the fraction of certified stable loops with a
-    **Wilson score interval** (:func:`wilson_interval`).
+    **Wilson score interval** [Wilson]_ (:func:`wilson_interval`, checked against the
+    published cases of [Newcombe]_).
 ``grid``
     A map over sensor position x × frequency scale f (ω_i → f ω_i, the residues fixed:
     the dissertation's perturbation, as :func:`flexsym.robust.loop_family`): each cell
@@ -38,7 +41,7 @@ Study kinds
     (:func:`flexsym.minimax.minimax_direct`) from ``samples`` random starts: the unknowns
     θ, ξ uniform in [``starts.low``, ``starts.high``], λ in (0, ``starts.high``).  A start
     *succeeds* when the result carries the equalizer certificate (``converged``) and its
-    closed loop Φσ + Ψρ is certified stable (exact Routh on its float64 coefficients);
+    closed loop Φσ + Ψρ is certified stable (Routh on its float64 coefficients, exactly);
     the fraction of successes gets a Wilson interval.  The plant is a ``tf``; the
     ``[weights]`` are ``kind = "double-integrator"`` or ``"flexible"`` ((3.26), with
     ``tau1``, ``tau2``, ``reading``) or ``"explicit"`` (``alpha1``, ``beta1``, ``alpha2``,
@@ -166,7 +169,7 @@ _STARTS = {"low", "high", "max_nfev"}
 # the confidence interval
 # ---------------------------------------------------------------------------
 def wilson_interval(successes: int, n: int, confidence: float = 0.95) -> tuple[float, float]:
-    """The Wilson score interval of a binomial proportion [Wilson]_.
+    """The Wilson score interval of a binomial proportion (Wilson, 1927).
 
     With p̂ = k/n and z the (1 + confidence)/2 quantile of the standard normal
     distribution, the interval is
@@ -193,7 +196,8 @@ def wilson_interval(successes: int, n: int, confidence: float = 0.95) -> tuple[f
 
     Examples
     --------
-    Newcombe's example (a) [Newcombe]_ (Table II, method 3): 81 of 263, 95 %:
+    Newcombe's example (a) (Statistics in Medicine 17, 1998, Table II, method 3): 81 of
+    263, 95 %:
 
     >>> lo, hi = wilson_interval(81, 263)
     >>> round(lo, 4), round(hi, 4)
@@ -917,6 +921,10 @@ def _chi(prob: _Problem, omega: np.ndarray, zeta: np.ndarray, residues, k: float
     return dP * dC + nP * nC * (_fq(k) * _fq(prob.gain))
 
 
+_BALL_PREC = 128
+"""Bits of the ball Routh array tried first (exact rational arithmetic if it cannot decide)."""
+
+
 def _certify(chi, degree: int) -> tuple[int, int]:
     """(state, rhp): state 1 stable, 0 unstable, −1 undecided; rhp −1 when undecided.
 
@@ -927,10 +935,18 @@ def _certify(chi, degree: int) -> tuple[int, int]:
         return -1, -1
     if c[0] == 0:
         return 0, -1  # an exact root at s = 0: not asymptotically stable
-    try:
-        r = routh_count(list(reversed(c)))
+    desc = list(reversed(c))
+    try:  # balls enclosing the exact coefficients decide almost always, and fast
+        import flint
+
+        with flint.ctx.workprec(_BALL_PREC):
+            balls = [flint.arb(v) for v in desc]
+        r = routh_count(balls, prec=_BALL_PREC)
     except CertificationError:
-        return -1, -1
+        try:  # the exact rational array: an exact zero in the first column is undecided
+            r = routh_count(desc)
+        except CertificationError:
+            return -1, -1
     return (1 if r == 0 else 0), r
 
 
@@ -953,7 +969,7 @@ def _run_chunk(prob, index: int) -> dict:
 
 def _minimax_chunk(prob: _MinimaxProblem, rng, lo: int, count: int) -> dict:
     """Random starts of :func:`flexsym.minimax.minimax_direct`; each result's closed loop
-    Φσ + Ψρ certified by exact Routh (its float64 coefficients taken exactly)."""
+    Φσ + Ψρ certified by Routh (its float64 coefficients taken exactly)."""
     import flint
 
     from .errors import FlexsymError
@@ -1074,7 +1090,11 @@ class StudyResult:
     summary : dict
         Counts (``samples``, ``stable``, ``unstable``, ``undecided``), for a Monte Carlo
         study ``fraction_stable`` (certified stable / samples) with its Wilson interval
-        ``ci_low``, ``ci_high`` at ``confidence``, and ``nominal_rhp`` (the nominal loop).
+        ``ci_low``, ``ci_high`` at ``confidence``, and ``nominal_rhp`` (the nominal loop);
+        for a minimax study ``solved``, ``converged``, ``success`` and
+        ``fraction_success`` with its Wilson interval.  A minimax table has the starts
+        ``x0_*``, ``solved``, ``converged``, ``lam``, ``max_deviation`` (null where the
+        solver returned nothing), ``rhp``, ``state``, ``stable`` and ``success``.
     """
 
     spec: StudySpec
@@ -1084,8 +1104,8 @@ class StudyResult:
     def write(self, path: str | Path) -> Path:
         """Write the table: Parquet (``.parquet``, ``.pq``) or CSV (``.csv``).
 
-        A CSV file starts with ``#`` comment lines holding the metadata (the spec's
-        lines each prefixed by ``# spec: ``).
+        A CSV file starts with comment lines (``#``) holding the metadata, the spec's
+        lines each prefixed by ``# spec:`` and a space.
 
         Parameters
         ----------
@@ -1141,7 +1161,7 @@ def _client(scheduler, workers: int | None):
         workers = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") \
             else (os.cpu_count() or 1)
     cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                           dashboard_address=None, silence_logs=logging.ERROR)
+                           dashboard_address=":0", silence_logs=logging.ERROR)
     client = Client(cluster)
     return client, [client, cluster]
 

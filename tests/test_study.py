@@ -86,7 +86,7 @@ def test_cluster_tables_are_byte_identical_to_serial(tmp_path, mc_spec, serial_m
     grid = StudySpec.from_toml(BEAM_GRID)
     ref_grid = _bytes(run_study(grid, serial=True), tmp_path / "grid_serial.parquet")
     with LocalCluster(n_workers=n_workers, processes=False, threads_per_worker=1,
-                      dashboard_address=None) as cluster, Client(cluster) as client:
+                      dashboard_address=":0") as cluster, Client(cluster) as client:
         assert len(client.scheduler_info()["workers"]) == n_workers
         got = _bytes(run_study(mc_spec, scheduler=client), tmp_path / "cluster.parquet")
         got_grid = _bytes(run_study(grid, scheduler=client), tmp_path / "grid.parquet")
@@ -103,7 +103,7 @@ def test_cli_runs_against_a_scheduler_address(tmp_path, serial_mc, capsys):
     ref = _bytes(serial_mc, tmp_path / "serial.parquet")
     out = tmp_path / "out.parquet"
     with LocalCluster(n_workers=2, processes=False, threads_per_worker=1,
-                      dashboard_address=None) as cluster:
+                      dashboard_address=":0") as cluster:
         rc = main(["study", str(spec), "--scheduler", cluster.scheduler_address,
                    "--out", str(out), "--quiet"])
     assert rc == 0
@@ -395,7 +395,7 @@ def test_minimax_convergence_study(tmp_path):
     spec = StudySpec.from_toml(MINIMAX)
     res = run_study(spec, serial=True)
     with LocalCluster(n_workers=2, processes=False, threads_per_worker=1,
-                      dashboard_address=None) as cluster, Client(cluster) as client:
+                      dashboard_address=":0") as cluster, Client(cluster) as client:
         other = run_study(spec, scheduler=client)
     assert _bytes(res, tmp_path / "a.parquet") == _bytes(other, tmp_path / "b.parquet")
     s = res.summary
@@ -424,3 +424,25 @@ def test_minimax_spec_errors():
         StudySpec.from_toml(MINIMAX + "[controller]\nnum = [1.0]\nden = [1.0]\n")
     with pytest.raises(ValueError, match=r"\[weights\] is only used"):
         StudySpec.from_toml(MODAL_MC + "[weights]\nkind = \"flexible\"\n")
+
+
+def test_ball_routh_agrees_with_exact_routh(monkeypatch, mc_spec, serial_mc, tmp_path):
+    """The ball Routh array tried first decides exactly as the exact rational one: with the
+    ball path made to give up on every sample, the table is the same, byte for byte."""
+    import flint
+
+    from flexsym.errors import CertificationError
+
+    exact_calls = []
+    real = study.routh_count
+
+    def exact_only(coefficients, prec=128):
+        if any(isinstance(c, flint.arb) for c in coefficients):
+            raise CertificationError("forced: the ball array gives up")
+        exact_calls.append(1)
+        return real(coefficients)
+
+    monkeypatch.setattr(study, "routh_count", exact_only)
+    forced = run_study(mc_spec, serial=True)
+    assert len(exact_calls) >= mc_spec.samples
+    assert _bytes(forced, tmp_path / "exact.parquet") == _bytes(serial_mc, tmp_path / "b.parquet")

@@ -29,7 +29,7 @@ def _summary_lines(res) -> list[str]:
     lines = [f"study: {s['study']}, seed {s['seed']}, {s['samples']} "
              f"{'cells' if s['study'] == 'grid' else 'samples'} in {res.spec.n_chunks} tasks"]
     lines.append(f"certified stable: {s['stable']}, unstable: {s['unstable']}, "
-                 f"undecided: {s['undecided']}  (exact Routh–Hurwitz per sample)")
+                 f"undecided: {s['undecided']}  (certified Routh–Hurwitz per sample)")
     if s["study"] == "minimax":
         lines.append(f"starts solved: {s['solved']}, converged (equalizer certificate): "
                      f"{s['converged']}, converged and certified stable: {s['success']}")
@@ -56,7 +56,7 @@ def _plot(res, path: Path) -> None:
         log = min(fs) > 0 and max(fs) / min(fs) > 4
         fig = study_map_plot(xs, fs, state, xlabel="sensor position x",
                              ylabel="frequency scale f", logy=log,
-                             title="certified stability (exact Routh–Hurwitz per cell)")
+                             title="certified stability (Routh–Hurwitz per cell)")
     elif res.summary["study"] == "minimax":
         solved = np.asarray(t["solved"])
         lam = np.asarray(t["lam"].to_numpy(zero_copy_only=False))[solved]
@@ -118,8 +118,8 @@ def register(sub) -> None:
             "Run the parameter study described by SPEC.toml (see flexsym.study): a Monte Carlo "
             "over uncertain modal frequencies, damping and gain, a grid of sensor position "
             "x frequency scale, or the convergence of the minimax direct method from random "
-            "starts. Every sample's stability is certified (exact Routh-Hurwitz). Limits: "
-            "samples (grid cells) <= 10^7, modes <= 60. "
+            "starts. Every sample's stability is certified (Routh-Hurwitz, balls then exact). "
+            "Limits: samples (grid cells) <= 10^7, modes <= 60. "
             "Tasks run on a LocalCluster on this machine (one worker per core) unless "
             "--scheduler or --serial is given; the table is identical in every case."))
     q.add_argument("spec", metavar="SPEC.toml", help="the study spec (TOML)")
