@@ -106,6 +106,7 @@ def test_lower_bounds_round_down_and_upper_bounds_up():
     (["--tau1", "0.7", "--printed"], "--printed"),
     (["--Kh", "3"], "--Kh"),
     (["--structure", "free-free"], "not both"),
+    (["--x", "0.5"], "not both"),
     (["--rtol", "1"], "--rtol"),
 ])
 def test_bad_input_one_line_exit_2(capsys, extra, word):

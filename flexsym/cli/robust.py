@@ -79,9 +79,10 @@ def _loop(args):
     from .. import robust
 
     par = PARAMETERS[args.parameter]
-    user = [args.structure, args.controller_num]
+    user = [args.structure, args.controller_num, args.controller_den, args.x]
     if args.example is not None and any(v is not None for v in user):
-        raise CliError("give either --example or a user loop (--structure …), not both")
+        raise CliError("give either --example or a user loop (--structure, --x, "
+                       "--controller-num/-den), not both")
     if args.example is None:
         return _user_loop(args, par)
     for opt, ok in (("--tau1/--tau2/--printed", args.example == "3.3" or (
