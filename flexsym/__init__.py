@@ -72,13 +72,16 @@ EXPORTS: dict[str, tuple[str, ...]] = {
     ),
     "minimax": (
         "Weights", "stable_params_from_poly", "check_assumptions", "flexible_weights",
-        "double_integrator_weights", "lambda0", "lambda0_closed_form", "MinimaxResult",
-        "equalizer_certificate", "equalizer_cost", "DirectStructure", "direct_structure",
-        "minimax_parametrized", "minimax_direct", "minimax_design", "minimax_track", "stable_poly",
+        "double_integrator_weights", "lambda0", "MinimaxResult", "equalizer_certificate",
+        "equalizer_cost", "DirectStructure", "direct_structure", "minimax_parametrized",
+        "minimax_direct", "minimax_design", "minimax_track", "stable_poly", "MixedStructure",
+        "mixed_sensitivity_structure", "MixedBounds", "mixed_sensitivity_bounds",
+        "mixed_sensitivity",
     ),
     "hinf": (
         "HAVE_SLYCOT", "shift_axis", "shifted_problem", "HinfResult", "mixsyn_design",
-        "equalizer_shift_track", "ShiftRow", "mixsyn_sweep", "cost_profile",
+        "mixsyn_closed_loop", "MixsynLimit", "mixsyn_limit", "equalizer_shift_track", "ShiftRow",
+        "mixsyn_sweep", "cost_profile",
     ),
     "spillover": (
         "Partition", "beam_modal_plant", "partition", "derive_augmented_system",

@@ -33,8 +33,9 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .errors import AssumptionError
+from .errors import AssumptionError, FlexsymError
 from .polynomials import (
+    AXIS_TOL,
     adjoint,
     as_poly,
     cancel_common_roots,
@@ -54,7 +55,6 @@ __all__ = [
     "flexible_weights",
     "double_integrator_weights",
     "lambda0",
-    "lambda0_closed_form",
     "MinimaxResult",
     "equalizer_certificate",
     "equalizer_cost",
@@ -65,7 +65,18 @@ __all__ = [
     "minimax_design",
     "minimax_track",
     "stable_poly",
+    "MixedStructure",
+    "mixed_sensitivity_structure",
+    "MixedBounds",
+    "mixed_sensitivity_bounds",
+    "mixed_sensitivity",
 ]
+
+_ON = ("T", "KS")
+_EQ_DEV_TOL = 1e-6
+"""Certificate: an equalizer has max |Z(jω)/λ² − 1| ≤ this on the dense grid."""
+_EQ_RES_TOL = 1e-9
+"""Certificate: relative coefficient residual of the polynomial identity (3.28) ≤ this."""
 
 
 @dataclass(frozen=True)
@@ -322,18 +333,50 @@ def lambda0(weights: Weights) -> float:
     (True, True)
     """
     w = weights
-    eta = polymul(w.alpha1, adjoint(w.alpha1), w.alpha2, adjoint(w.alpha2))
-    gam = _gamma(w)
+    val, _ = _pointwise_sup(w.alpha1, w.alpha2, w.beta2, w.beta1)
+    return float(np.sqrt(val))
+
+
+def _pointwise_sup(A, B, C, D) -> tuple[float, float]:
+    """sup_{ω ≥ 0} f(jω), f = |AB|²/(|AC|² + |BD|²) = 1/(|C/B|² + |D/A|²), and its argument.
+
+    With A = α₁, B = α₂, C = β₂, D = β₁, f = η/γ of (3.24) of [Thesis]_.  The
+    candidates are ω = 0, ω = ∞ (from the degrees and leading coefficients), the
+    real positive roots in u = ω² of η'γ − ηγ' (expanded polynomials, used only to
+    *locate* the critical points) and the imaginary-axis roots of C and D (where f
+    takes the limit |A/D|² or |B/C|²: a maximum there is a kink that the critical
+    points miss).  f is *evaluated* in the factored form at each candidate:
+    evaluating the expanded η/γ near a near-double root of γ loses up to
+    ~ε·‖γ‖/|γ(jω)| (1.8e-8 relative in λ₀ on a lightly damped plant zero).
+    """
+    A, B, C, D = (as_poly(x) for x in (A, B, C, D))
+    eta = polymul(A, adjoint(A), B, adjoint(B))
+    gam = polyadd(polymul(A, adjoint(A), C, adjoint(C)), polymul(B, adjoint(B), D, adjoint(D)))
     eu, gu = _even_to_u(eta), _even_to_u(gam)
     crit = polyadd(np.polymul(np.polyder(eu), gu), -np.polymul(eu, np.polyder(gu))) \
         if eu.size > 1 or gu.size > 1 else np.zeros(1)
     cand = [0.0]
-    if crit.size > 1:
-        r = np.roots(crit)
+    if crit.size > 1 and np.any(crit):
+        r = np.roots(as_poly(crit))
         cand += [float(x.real) for x in r if abs(x.imag) <= 1e-9 * max(1, abs(x)) and x.real > 0]
-    vals = [np.polyval(eu, u) / np.polyval(gu, u) for u in cand]
+    for q in (C, D):
+        cand += [float(abs(x.imag)) ** 2 for x in _roots(q)
+                 if abs(x.real) <= AXIS_TOL * max(1.0, abs(x)) and abs(x.imag) > 0]
+
+    def f(u):
+        s = 1j * np.sqrt(u)
+        a, b, c, d = (abs(np.polyval(x, s)) for x in (A, B, C, D))
+        if a == 0 or b == 0:
+            return 0.0
+        with np.errstate(divide="ignore"):
+            return float(1.0 / ((c / b) ** 2 + (d / a) ** 2))
+
+    vals = [f(u) for u in cand]
     inf_val = (eu[0] / gu[0]) if eu.size == gu.size else (np.inf if eu.size > gu.size else 0.0)
-    return float(np.sqrt(max(max(vals), inf_val)))
+    k = int(np.argmax(vals))
+    if inf_val > vals[k]:
+        return float(inf_val), np.inf
+    return vals[k], float(np.sqrt(cand[k]))
 
 
 def _even_to_u(p) -> np.ndarray:
@@ -345,30 +388,6 @@ def _even_to_u(p) -> np.ndarray:
     co = a[::2]  # coefficients of s^{deg}, s^{deg-2}, ...
     k = np.arange(deg // 2, -1, -1)
     return as_poly(co * (-1.0) ** k)
-
-
-def lambda0_closed_form(tau1: float, tau2: float) -> float:
-    """The printed closed form (3.27) of [Thesis]_: λ₀ = τ₁²τ₂⁴/(τ₁² + τ₁⁴τ₂⁴).
-
-    Kept as printed, so that it can be compared with :func:`lambda0`.
-
-    Parameters
-    ----------
-    tau1, tau2 : float
-        The time constants of Example 3.2.
-
-    Returns
-    -------
-    float
-
-    Examples
-    --------
-    Cancelling τ₁² gives the equivalent τ₂⁴/(1 + τ₁²τ₂⁴):
-
-    >>> bool(np.isclose(lambda0_closed_form(2.0, 0.5), 0.5**4 / (1 + 4 * 0.5**4)))
-    True
-    """
-    return tau1**2 * tau2**4 / (tau1**2 + tau1**4 * tau2**4)
 
 
 def stable_poly(params, n_real: int, form: str = "remark2") -> np.ndarray:
@@ -484,10 +503,20 @@ class MinimaxResult:
     stable: bool
     max_deviation: float         # max |Z(jω)/λ² − 1| on the dense grid
     identity_residual: float     # relative coefficient residual of (3.28)
-    converged: bool              # solver residual ≤ 1e-9 and certificate ≤ 1e-6
+    converged: bool              # certificate: max deviation ≤ 1e-6 and identity residual ≤ 1e-9
     method: str
     nfev: int
     x: np.ndarray = field(repr=False)
+    lower_bound: float = np.nan  # a lower bound on the optimal λ (:func:`mixed_sensitivity_bounds`)
+    starts_tried: int = 0        # starts run by the search (0: a single solve)
+    starts_converged: int = 0    # of which reached a certified stable equalizer
+    on: str = "T"                # the second weight multiplies T ("T") or C·S ("KS")
+    notes: tuple = ()            # remarks: assumptions that fail, the method used instead
+
+    @property
+    def convergence_fraction(self) -> float:
+        """starts_converged / starts_tried (nan for a single solve)."""
+        return self.starts_converged / self.starts_tried if self.starts_tried else float("nan")
 
     @property
     def controller(self):
@@ -507,11 +536,25 @@ class MinimaxResult:
         return self.rho
 
 
-def _reduced_weights(Psi, Phi, w: Weights):
-    """N_V/D_V = α₁Φ/β₁ and N_W/D_W = α₂Ψ/β₂ with common (imaginary-axis) roots cancelled."""
+def _reduced_weights(Psi, Phi, w: Weights, on: str = "T"):
+    """N_V/D_V = α₁Φ/β₁ and N_W/D_W = α₂Ψ/β₂ (α₂Φ/β₂ for ``on="KS"``), common roots cancelled."""
+    if on not in _ON:
+        raise ValueError(f"on must be 'T' or 'KS', got {on!r}")
     NV, DV = cancel_common_roots(polymul(w.alpha1, Phi), w.beta1)
-    NW, DW = cancel_common_roots(polymul(w.alpha2, Psi), w.beta2)
+    NW, DW = cancel_common_roots(polymul(w.alpha2, Psi if on == "T" else Phi), w.beta2)
     return NV, DV, NW, DW
+
+
+def _proper_plant(num, den) -> tuple[np.ndarray, np.ndarray]:
+    """Ψ, Φ with Φ monic, for a proper plant (deg Ψ ≤ deg Φ, deg Φ ≥ 1)."""
+    Psi, Phi = as_poly(num), as_poly(den)
+    if Phi.size < 2:
+        raise ValueError("plant denominator Φ must have degree ≥ 1")
+    if Psi.size > Phi.size:
+        raise ValueError("plant must be proper (deg Ψ ≤ deg Φ)")
+    if not np.any(Psi):
+        raise ValueError("plant numerator Ψ is zero")
+    return Psi / Phi[0], Phi / Phi[0]
 
 
 def _Z(s, NV, DV, NW, DW, sigma, rho, chi):
@@ -529,7 +572,7 @@ def _frequency_band(Psi, Phi, w: Weights) -> tuple[float, float]:
 
 
 def equalizer_certificate(num, den, weights: Weights, sigma, rho, lam: float,
-                          n_grid: int = 4000) -> tuple[float, float]:
+                          n_grid: int = 4000, *, on: str = "T") -> tuple[float, float]:
     """Max ``|Z(jω)/λ² − 1|`` over a dense log grid and the relative residual of (3.28).
 
     The grid spans 10⁻³·ω_min … 10³·ω_max (ω from the roots of the data).
@@ -549,6 +592,9 @@ def equalizer_certificate(num, den, weights: Weights, sigma, rho, lam: float,
         The equalizer level λ.
     n_grid : int
         Number of grid frequencies.
+    on : {"T", "KS"}
+        Whether the second weight multiplies T (as in [Thesis]_) or C·S; for "KS",
+        N_W/D_W = α₂Φ/β₂.
 
     Returns
     -------
@@ -570,8 +616,8 @@ def equalizer_certificate(num, den, weights: Weights, sigma, rho, lam: float,
     >>> equalizer_certificate([1], [1, 0, 0], w, r.sigma, r.rho, 1.01 * r.lam)[0] > 0.01
     True
     """
-    Psi, Phi = _normalise_plant(num, den)
-    NV, DV, NW, DW = _reduced_weights(Psi, Phi, weights)
+    Psi, Phi = _proper_plant(num, den)
+    NV, DV, NW, DW = _reduced_weights(Psi, Phi, weights, on)
     sigma, rho = as_poly(sigma), as_poly(rho)
     chi = polyadd(polymul(Phi, sigma), polymul(Psi, rho))
     lo, hi = _frequency_band(Psi, Phi, weights)
@@ -586,7 +632,7 @@ def equalizer_certificate(num, den, weights: Weights, sigma, rho, lam: float,
     return dev, res
 
 
-def equalizer_cost(num, den, weights: Weights, sigma, rho, s) -> np.ndarray:
+def equalizer_cost(num, den, weights: Weights, sigma, rho, s, *, on: str = "T") -> np.ndarray:
     """``Z(s) = |V S|² + |W T|²`` of the compensator ρ/σ on P = Ψ/Φ, the cost of (3.16)–(3.17).
 
     Evaluated as ``|N_V σ/(D_V χ)|² + |N_W ρ/(D_W χ)|²``, χ = Φσ + Ψρ, with the
@@ -603,6 +649,8 @@ def equalizer_cost(num, den, weights: Weights, sigma, rho, s) -> np.ndarray:
         Compensator denominator and numerator, descending.
     s : array_like
         Points of the complex plane (``1j * omega`` on the axis).
+    on : {"T", "KS"}
+        ``"KS"``: the second weight multiplies C·S, ``Z = |VS|² + |W_u CS|²``.
 
     Returns
     -------
@@ -619,8 +667,8 @@ def equalizer_cost(num, den, weights: Weights, sigma, rho, s) -> np.ndarray:
     >>> bool(np.allclose(Z, r.lam**2, rtol=1e-8))
     True
     """
-    Psi, Phi = _normalise_plant(num, den)
-    NV, DV, NW, DW = _reduced_weights(Psi, Phi, weights)
+    Psi, Phi = _proper_plant(num, den)
+    NV, DV, NW, DW = _reduced_weights(Psi, Phi, weights, on)
     sigma, rho = as_poly(sigma), as_poly(rho)
     chi = polyadd(polymul(Phi, sigma), polymul(Psi, rho))
     return _Z(np.asarray(s), NV, DV, NW, DW, sigma, rho, chi)
@@ -676,7 +724,9 @@ def _finish(Psi, Phi, w, sigma, rho, lam, method, sol) -> MinimaxResult:
     poles = np.roots(chi)
     dev, res = equalizer_certificate(Psi, Phi, w, sigma, rho, lam)
     stable = bool(np.all(poles.real < 0))
-    conv = bool(np.max(np.abs(sol.fun)) <= 1e-9 and dev <= 1e-6)
+    # the certificate decides, not the solver's unscaled residual (an exact fit of the
+    # "coefficients" equations can leave |residual| ~ 1e-8 on coefficients of size 1e6)
+    conv = bool(dev <= _EQ_DEV_TOL and res <= _EQ_RES_TOL)
     return MinimaxResult(abs(lam), sigma, rho, chi, poles, stable, dev, res, conv, method,
                          int(sol.nfev), np.asarray(sol.x))
 
@@ -910,35 +960,40 @@ def minimax_direct(num, den, weights: Weights, x0, *, max_nfev: int = 4000,
 
 
 def minimax_design(num, den, weights: Weights, *, starts: int = 50, seed: int = 0,
-                   n_real: int | None = 1, form: str = "quadratic",
-                   max_nfev: int = 600) -> MinimaxResult:
-    """The stabilising equalizer by the parametrization search from seeded random starts.
+                   max_nfev: int = 200, all_starts: bool = False, progress=None) -> MinimaxResult:
+    """The stabilising equalizer of §3.2 of [Thesis]_ (weight W on T), by a search that scales.
 
-    Starting points: χ's parameters ~ U(0.3, 2)·√ω_c (ω_c the geometric mean of
-    the data's frequency band) and λ ~ 10^U(−3, 3); the first converged stable
-    result is returned.  Raises ``RuntimeError`` if none converges.
+    Checks assumptions a)–d) of §3.2.1 (:func:`check_assumptions`) and says in
+    ``notes`` whether they hold.  When they do, the problem is the one of §3.2.3
+    (deg χ = 2n − 1, compensator of order n − 1 from (3.34)); when one fails
+    — e.g. a weight pole that is not a plant pole, or W·P improper — the
+    parametrization of §3.2.3 does not apply as printed and the general method
+    takes over: :func:`mixed_sensitivity` (``on="T"``), which reduces the
+    problem to the thesis's form on an augmented plant and needs none of a)–d)
+    beyond regularity.  Either way the search, the starting points and the
+    certificate are those of :func:`mixed_sensitivity`.
 
     Parameters
     ----------
     num, den : array_like
-        Plant numerator Ψ and denominator Φ (descending powers), deg Ψ < deg Φ = n.
+        Plant numerator Ψ and denominator Φ (descending powers), deg Ψ ≤ deg Φ = n.
     weights : Weights
         V, W of (3.21).
     starts : int
-        Number of random starts.
+        Number of random starts after the structured ones.
     seed : int
-        Seed of the random generator (the result is reproducible).
-    n_real : int or None
-        Real roots of χ; None cycles through 1, 3, …, 2n − 1.
-    form : {"quadratic", "remark2"}
-        The parametrisation of χ (:func:`stable_poly`).
+        Seed of the random starts (the result is reproducible).
     max_nfev : int
         Solver budget per start.
+    all_starts : bool
+        Run every start and count how many converge.
+    progress : None, bool or callable
+        Progress display (see :func:`mixed_sensitivity`).
 
     Returns
     -------
     MinimaxResult
-        The first converged, stable equalizer.
+        The first converged, stable equalizer, with ``notes`` on the assumptions.
 
     Examples
     --------
@@ -951,27 +1006,30 @@ def minimax_design(num, den, weights: Weights, *, starts: int = 50, seed: int = 
     (True, True, True)
     >>> bool(np.all(np.roots(r.chi).real < 0)), len(r.sigma) - 1   # controller order n − 1
     (True, 1)
+    >>> r.notes[0][:32]
+    'assumptions a)–d) of §3.2.1 hold'
+
+    Skogestad & Postlethwaite's Example 2.11 with its weight pole at −10⁻³ (not a plant
+    pole: assumption d) fails) as a T-form problem, W = Φ/200 (so W·T = C·S):
+
+    >>> Pd = np.polymul([10, 1], np.polymul([0.05, 1], [0.05, 1]))
+    >>> r = minimax_design([200.0], Pd, Weights([1 / 1.5, 10], [1, 1e-3], Pd, [200.0]))
+    >>> round(r.lam, 6), r.stable, r.notes[0][:14]
+    (1.365925, True, 'assumption d) ')
     """
-    Psi, Phi = _normalise_plant(num, den)
-    check_assumptions(Psi, Phi, weights)
-    n = Phi.size - 1
-    N = 2 * n - 1
-    rng = np.random.default_rng(seed)
-    lo, hi = _frequency_band(Psi, Phi, weights)
-    wc = np.sqrt(lo * hi)
-    configs = [n_real] if n_real is not None else list(range(1, N + 1, 2))
-    best = None
-    for k in range(starts):
-        nr = configs[k % len(configs)]
-        x0 = np.concatenate([np.sqrt(wc) * rng.uniform(0.3, 2.0, N), [10 ** rng.uniform(-3, 3)]])
-        res = minimax_parametrized(Psi, Phi, weights, x0, form=form, n_real=nr, check=False,
-                                   max_nfev=max_nfev)
-        if res.converged and res.stable:
-            return res
-        if best is None or res.max_deviation < best.max_deviation:
-            best = res
-    raise RuntimeError(f"no stable equalizer found from {starts} starts "
-                       f"(best max deviation {best.max_deviation:.3g})")
+    Psi, Phi = as_poly(num), as_poly(den)
+    if Psi.size < Phi.size:
+        try:
+            check_assumptions(Psi, Phi, weights)
+            note = ("assumptions a)–d) of §3.2.1 hold: the search solves (3.28) with χ of degree 2n − 1 "
+                    "and the compensator of (3.34), as in §3.2.3")
+        except AssumptionError as exc:
+            note = (f"{exc}; the parametrization of §3.2.3 needs a)–d), so the general method "
+                    "(mixed_sensitivity) solves the problem instead")
+    else:
+        note = "the plant is biproper (§3.2 assumes m < n): solved by the general method (mixed_sensitivity)"
+    return mixed_sensitivity(Psi, Phi, weights, on="T", starts=starts, seed=seed, max_nfev=max_nfev,
+                             all_starts=all_starts, progress=progress, notes=(note,))
 
 
 def minimax_track(num, den, weights_path, start: MinimaxResult, *, form: str = "quadratic") -> MinimaxResult:
@@ -1016,3 +1074,792 @@ def minimax_track(num, den, weights_path, start: MinimaxResult, *, form: str = "
             raise RuntimeError(f"continuation lost the stable equalizer at step {k} ({w.label})")
         x = res.x
     return res
+
+
+# --------------------------------------------------------------------------
+# General SISO mixed sensitivity: any proper plant, any weights (§3.2 generalised)
+# --------------------------------------------------------------------------
+_MAX_DEGREE = 40        # plant and weights: larger problems are refused (float64 coefficients)
+
+
+class MixedStructure(NamedTuple):
+    """The reduced data of a mixed-sensitivity problem and the degrees of its optimum.
+
+    With S = Φσ/χ, T = Ψρ/χ and CS = Φρ/χ (χ = Φσ + Ψρ), the two blocks are
+    ``VS = (VΦ)σ/χ`` and ``WT = (WΨ)ρ/χ`` (``on="T"``) or ``W_u CS = (W_uΦ)ρ/χ``
+    (``on="KS"``).  With the common roots cancelled, VΦ = N₁/D₁ and WΨ (W_uΦ) =
+    N₂/D₂; the compensator carries the weights' remaining poles,
+    σ = D₁σ'' and ρ = D₂ρ'' (for D₁'s roots in the closed RHP this is forced by
+    internal stability), and the equalizer identity becomes
+
+        N₁N₁* σ''σ''* + N₂N₂* ρ''ρ''* = λ² χχ*,   χ = (ΦD₁)σ'' + (ΨD₂)ρ'',
+
+    which is (3.28) of [Thesis]_ for the augmented plant ΨD₂/(ΦD₁): its weights
+    satisfy assumption d), so the parametrization of §3.2.3 applies to it with a
+    free Hurwitz χ of degree ``chi_degree`` = 2n + d₁ + d₂ − 1 + e and a
+    compensator of order ``order`` = n + d₁ + d₂ − 1 + e (the order of the
+    generalized plant minus one), e = ``excess`` ≥ 0 the relative degree of the
+    compensator that an improper W·P (W_u) needs.
+    """
+
+    on: str
+    N1: np.ndarray
+    D1: np.ndarray
+    N2: np.ndarray
+    D2: np.ndarray
+    order: int
+    chi_degree: int
+    excess: int
+    axis: bool          # the plant or the reduced weights have roots on the imaginary axis
+
+
+def _finite_poly(p, name: str) -> np.ndarray:
+    try:
+        a = np.asarray(p, dtype=float).ravel()
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"{name} must be a list of real coefficients, got {p!r}") from exc
+    if a.size == 0:
+        raise ValueError(f"{name} is empty")
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"{name} has a non-finite coefficient: {a.tolist()}")
+    a = as_poly(a)
+    if not np.any(a):
+        raise ValueError(f"{name} is the zero polynomial")
+    if a.size - 1 > _MAX_DEGREE:
+        raise ValueError(f"{name} has degree {a.size - 1} > {_MAX_DEGREE}")
+    return a
+
+
+def _scale_poly(p, w: float) -> np.ndarray:
+    """Coefficients of p(w·ŝ) (descending): frequency scaling s = w ŝ."""
+    a = as_poly(p)
+    return a * w ** np.arange(a.size - 1, -1, -1, dtype=float)
+
+
+def _shift_axis(p, eps: float) -> np.ndarray:
+    """p with its imaginary-axis factor p₀(s) replaced by p₀(s + ε) (the other roots kept)."""
+    sp = split_by_axis(p)
+    if sp.zero.size == 1 or eps == 0:
+        return as_poly(p)
+    z_eps = np.polyval(np.poly1d(sp.zero), np.poly1d([1.0, eps]))
+    return polymul(sp.gain, sp.minus, np.asarray(np.poly1d(z_eps).coeffs, float), sp.plus)
+
+
+def _near(r, roots, tol=1e-6) -> bool:
+    return bool(len(roots)) and bool(np.min(np.abs(np.asarray(roots) - r)) <= tol * max(1.0, abs(r)))
+
+
+class _General:
+    """A mixed-sensitivity problem in scaled frequency ŝ = s/w, reduced as in :class:`MixedStructure`."""
+
+    def __init__(self, Psi, Phi, w: Weights, on: str, scale: float | None = None, eps: float = 0.0):
+        if on not in _ON:
+            raise ValueError(f"on must be 'T' or 'KS', got {on!r}")
+        Psi = _finite_poly(Psi, "plant numerator")
+        Phi = _finite_poly(Phi, "plant denominator")
+        a1, b1, a2, b2 = (_finite_poly(getattr(w, k), k) for k in ("alpha1", "beta1", "alpha2", "beta2"))
+        if Phi.size < 2:
+            raise ValueError("plant denominator must have degree >= 1")
+        if Psi.size > Phi.size:
+            raise ValueError(f"plant must be proper: deg num = {Psi.size - 1} > deg den = {Phi.size - 1}")
+        if a1.size > b1.size:
+            raise ValueError(f"V must be proper (deg alpha1 = {a1.size - 1} > deg beta1 = {b1.size - 1}), "
+                             "else V·S is improper")
+        if _share_root(Psi, Phi):
+            raise AssumptionError("the plant numerator and denominator have a common root: cancel it "
+                                  "first (in the closed RHP the plant cannot be stabilised)")
+        if scale is None:
+            r = np.concatenate([_roots(p) for p in (Psi, Phi, a1, b1, a2, b2)])
+            r = np.abs(r[np.abs(r) > 1e-12])
+            scale = float(np.exp(np.mean(np.log(r)))) if r.size else 1.0
+        self.scale = w_ = float(scale)
+        self.on, self.eps = on, float(eps)
+        if eps:
+            Psi, Phi, b1, b2 = (_shift_axis(p, eps) for p in (Psi, Phi, b1, b2))
+        a1, b1, a2, b2 = (_scale_poly(p, w_) for p in (a1, b1, a2, b2))
+        self.Psi0, self.Phi0 = Psi / Phi[0], Phi / Phi[0]   # the plant itself, Φ₀ monic
+        Psi, Phi = (_scale_poly(p, w_) for p in (self.Psi0, self.Phi0))
+        Psi, Phi = Psi / Phi[0], Phi / Phi[0]
+        self.Psi, self.Phi = Psi, Phi
+        N1, D1 = cancel_common_roots(polymul(a1, Phi), b1)
+        N2, D2 = cancel_common_roots(polymul(a2, Psi if on == "T" else Phi), b2)
+        self.N1, self.D1 = N1 / D1[0], D1 / D1[0]
+        self.N2, self.D2 = N2 / D2[0], D2 / D2[0]
+        self.Phip, self.Psip = polymul(Phi, self.D1), polymul(Psi, self.D2)
+        n = Phi.size - 1
+        d1, d2 = self.D1.size - 1, self.D2.size - 1
+        self.p, self.q = self.Phip.size - 1, self.Psip.size - 1
+        self.eB = (self.N2.size - 1) - (n + d2)
+        blk = "W·P" if on == "T" else "W_u"
+        if self.eB < 0:
+            raise AssumptionError(
+                f"singular problem: {blk} is strictly proper (relative degree {-self.eB}), so "
+                f"|{'WT' if on == 'T' else 'W_u CS'}| → 0 at high frequency and the optimum is in "
+                f"general neither an equalizer nor attained by a proper compensator; give "
+                f"{blk} a nonzero value at infinity (assumption a) asks {blk} biproper)")
+        self.N = 2 * n + d1 + d2 - 1 + self.eB
+        self._check_coprime(d1, d2)
+        self.gamma = polyadd(polymul(self.N1, adjoint(self.N1), self.Psip, adjoint(self.Psip)),
+                             polymul(self.N2, adjoint(self.N2), self.Phip, adjoint(self.Phip)))
+        self.eta = polymul(self.N1, adjoint(self.N1), self.N2, adjoint(self.N2))
+        self._check_axis()
+        self._factor()
+
+    # -- checks -------------------------------------------------------------------
+    def _check_coprime(self, d1, d2):
+        rPsi, rPhi = _roots(self.Psi), _roots(self.Phi)
+        rD1, rD2 = _roots(self.D1), _roots(self.D2)
+        closed = lambda r: r.real >= -AXIS_TOL * max(1.0, abs(r))  # noqa: E731
+        for r in rD1:
+            if _near(r, rPsi):
+                kind = "infeasible: S = 1 there, so V·S is unbounded" if closed(r) else \
+                    "a degenerate case the general method does not handle (move the pole)"
+                raise AssumptionError(f"V has a pole at the plant zero {r * self.scale:.6g}: {kind}")
+        for r in rD2:
+            if _near(r, rPhi):
+                kind = "infeasible: T = 1 there" if closed(r) else \
+                    "a degenerate case the general method does not handle (move the pole)"
+                raise AssumptionError(f"W has a pole at the plant pole {r * self.scale:.6g}: {kind}")
+            if _near(r, rD1):
+                raise AssumptionError(f"V and the second weight share the pole {r * self.scale:.6g}: "
+                                      "the general method needs them distinct (assumption b))")
+
+    def _check_axis(self):
+        # γ(jω) = |N₁Ψ'|² + |N₂Φ'|² vanishes exactly where N₁Ψ' and N₂Φ' have a common
+        # imaginary-axis root; tested on the factors' roots, not on γ's (γ has roots within
+        # ~√ε of the axis whenever one term is tiny near a root of the other, e.g. a lightly
+        # weighted plant zero on the axis, without vanishing there)
+        def axis(*ps):
+            return [x for p in ps for x in _roots(p) if abs(x.real) <= AXIS_TOL * max(1.0, abs(x))]
+
+        a1, a2 = axis(self.N1, self.Psi, self.D2), axis(self.N2, self.Phi, self.D1)
+        on = [x for x in a1 if _near(x, a2)]
+        if on:
+            om = abs(on[0].imag) * self.scale
+            raise AssumptionError(
+                f"the polynomial γ = N₁N₁*Ψ'Ψ'* + N₂N₂*Φ'Φ'* vanishes on the imaginary axis at ω = {om:.6g} "
+                "(assumption c), or an imaginary-axis pole of the plant missing from V / an imaginary-axis "
+                "zero missing from W, assumption d)): then |VS|² + |WT|² takes at ω the same value for "
+                "every compensator and the optimum is in general not an equalizer")
+
+    def _factor(self):
+        import scipy.linalg
+
+        N, p, q = self.N, self.p, self.q
+        self.dx = dx = N - p
+        M = np.zeros((N + 1, N + 1))
+        for j in range(dx + 1):
+            M[j:j + p + 1, j] = self.Phip
+        for k in range(p):
+            end = N - (p - 1 - k)
+            M[end - q:end + 1, dx + 1 + k] = self.Psip
+        cond = np.linalg.cond(M)
+        if not np.isfinite(cond) or cond > 1e14:
+            raise AssumptionError(f"the Diophantine equation (Φ D₁)σ'' + (Ψ D₂)ρ'' = χ is singular to "
+                                  f"working precision (cond = {cond:.2e}): Φ D₁ and Ψ D₂ are not coprime")
+        self.cond = float(cond)
+        self._lu = scipy.linalg.lu_factor(M)
+
+    # -- the maps -----------------------------------------------------------------
+    def dioph(self, chi):
+        import scipy.linalg
+
+        g = scipy.linalg.lu_solve(self._lu, chi, check_finite=False)
+        return g[:self.dx + 1], g[self.dx + 1:]
+
+    def Z(self, s, sig, rho, chi):
+        c = np.polyval(chi, s)
+        return (np.abs(np.polyval(self.N1, s) * np.polyval(sig, s)) ** 2
+                + np.abs(np.polyval(self.N2, s) * np.polyval(rho, s)) ** 2) / np.abs(c) ** 2
+
+    def band(self) -> tuple[float, float]:
+        r = np.concatenate([_roots(p) for p in (self.N1, self.D1, self.N2, self.D2, self.Phip,
+                                                 self.Psip, self.gamma)])
+        a = np.abs(r[np.abs(r) > 1e-9])
+        lo, hi = (float(a.min()) / 3.0, float(a.max()) * 3.0) if a.size else (0.1, 10.0)
+        return (lo, hi) if hi > 10 * lo else (np.sqrt(lo * hi) / 4, np.sqrt(lo * hi) * 4)
+
+    def certificate(self, sig, rho, chi, lam, band, n_grid=4000):
+        lo, hi = band
+        s = 1j * np.logspace(np.log10(lo) - 2, np.log10(hi) + 2, n_grid)
+        dev = float(np.max(np.abs(self.Z(s, sig, rho, chi) / lam**2 - 1.0)))
+        L = polyadd(polymul(self.N1, adjoint(self.N1), sig, adjoint(sig)),
+                    polymul(self.N2, adjoint(self.N2), rho, adjoint(rho)))
+        R = lam**2 * polymul(chi, adjoint(chi))
+        res = float(np.max(np.abs(polyadd(L, -R))) / (np.max(np.abs(L)) + np.max(np.abs(R))))
+        return dev, res
+
+    def structure(self) -> MixedStructure:
+        un = lambda p: _scale_poly(p, 1.0 / self.scale)  # noqa: E731
+        axis = any(abs(x.real) <= AXIS_TOL * max(1.0, abs(x))
+                   for p in (self.Phip, self.Psip, self.N1, self.N2) for x in _roots(p))
+        # un(N₁)/un(D₁) = VΦ/(Φ_lead wⁿ) (Φ̂ = Φ(wŝ)/(Φ_lead wⁿ)): times wⁿ it is VΦ₀ with Φ₀
+        # the monic plant denominator; D₁, D₂ made monic again after the unscaling
+        c = self.scale ** (self.Phi.size - 1)
+
+        def pair(N, D):
+            Nu, Du = un(N) * c, un(D)
+            return Nu / Du[0], Du / Du[0]
+
+        N1, D1 = pair(self.N1, self.D1)
+        N2, D2 = pair(self.N2, self.D2)
+        return MixedStructure(self.on, N1, D1, N2, D2,
+                              self.N - (self.Phi.size - 1), self.N, self.eB, bool(axis))
+
+
+def _chi_from(x, N: int) -> np.ndarray:
+    """Monic Hurwitz χ of degree N: (s + e^{c}) Π (s² + 2e^{b}e^{a}s + e^{2a}) (c only for odd N)."""
+    e = np.exp(np.clip(np.asarray(x, float), -60.0, 60.0))
+    out = np.ones(1)
+    k = 0
+    if N % 2:
+        out = np.array([1.0, e[0]])
+        k = 1
+    while k < N:
+        om, z = e[k], e[k + 1]
+        out = np.convolve(out, [1.0, 2.0 * z * om, om * om])
+        k += 2
+    return out
+
+
+def _params_from_roots(r) -> np.ndarray:
+    """Inverse of :func:`_chi_from` for a conjugate-closed set of open-LHP roots."""
+    r = np.asarray(r, complex)
+    N = r.size
+    tiny = 1e-9 * np.maximum(np.abs(r), 1e-300)
+    real = sorted((-x.real for x in r[np.abs(r.imag) <= tiny]))
+    cpx = r[r.imag > tiny]
+    x = []
+    if N % 2:
+        x.append(np.log(max(real.pop(0), 1e-300)) if real else 0.0)
+    for c in cpx:
+        om = abs(c)
+        x += [np.log(om), np.log(max(-c.real / om, 1e-12))]
+    while len(real) >= 2:
+        a, b = max(real.pop(0), 1e-300), max(real.pop(0), 1e-300)
+        om = np.sqrt(a * b)
+        x += [np.log(om), np.log((a + b) / (2 * om))]
+    if len(x) != N:
+        raise ValueError("roots are not conjugate-closed")
+    return np.array(x)
+
+
+def _stable_roots(r, N: int) -> np.ndarray | None:
+    """N roots from a set of LHP roots (conjugate-closed), dropping the largest ones first."""
+    r = np.asarray(r, complex)
+    r = r[np.argsort(np.abs(r))]
+    if r.size < N or np.any(r.real >= 0):
+        return None
+    out = list(r)
+    while len(out) > N:
+        c = out.pop()
+        if abs(c.imag) > 1e-9 * abs(c):          # drop the pair, keep one real root of its size
+            j = int(np.argmin([abs(z - np.conj(c)) for z in out]))
+            out.pop(j)
+            out.append(-abs(c))
+            out.sort(key=abs)
+    return np.array(out)
+
+
+def _lm(G: _General, x0, pts, max_nfev: int):
+    """Levenberg–Marquardt on (Z(jω_k) − λ²)/(Z(jω_k) + λ²) = 0, unknowns (χ parameters, log λ²)."""
+    from scipy.optimize import least_squares
+
+    N = G.N
+    n1, n2 = np.abs(np.polyval(G.N1, pts)) ** 2, np.abs(np.polyval(G.N2, pts)) ** 2
+
+    def fun(x):
+        with np.errstate(all="ignore"):
+            try:
+                chi = _chi_from(x[:-1], N)
+                sig, rho = G.dioph(chi)
+                Z = (n1 * np.abs(np.polyval(sig, pts)) ** 2 + n2 * np.abs(np.polyval(rho, pts)) ** 2) \
+                    / np.abs(np.polyval(chi, pts)) ** 2
+            except (ValueError, np.linalg.LinAlgError, FloatingPointError):
+                return np.ones(pts.size)
+            l2 = np.exp(np.clip(x[-1], -600.0, 600.0))
+            r = (Z - l2) / (Z + l2)
+        return np.where(np.isfinite(r), r, 1.0)
+
+    return least_squares(fun, np.asarray(x0, float), method="lm", xtol=1e-15, ftol=1e-15,
+                         gtol=1e-15, max_nfev=max_nfev)
+
+
+def _with_lambda(G: _General, x, band) -> np.ndarray:
+    """Append log λ² = log sup Z of the (stabilising) compensator that χ(x) defines."""
+    chi = _chi_from(x, G.N)
+    sig, rho = G.dioph(chi)
+    lo, hi = band
+    with np.errstate(all="ignore"):
+        Z = G.Z(1j * np.logspace(np.log10(lo), np.log10(hi), 200), sig, rho, chi)
+    zmax = float(np.max(Z)) if np.all(np.isfinite(Z)) and np.max(Z) > 0 else 1.0
+    return np.concatenate([x, [np.log(zmax)]])
+
+
+def _accept(G: _General, x, band):
+    chi = _chi_from(x[:-1], G.N)
+    sig, rho = G.dioph(chi)
+    lam = float(np.sqrt(np.exp(x[-1])))
+    dev, res = G.certificate(sig, rho, chi, lam, band)
+    ok = dev <= _EQ_DEV_TOL and res <= _EQ_RES_TOL and bool(np.all(np.roots(chi).real < 0))
+    return ok, (sig, rho, chi, lam, dev, res)
+
+
+def _polish(G: _General, x, data, band, max_nfev: int):
+    """One more Levenberg–Marquardt run on points spread over the certificate's whole grid.
+
+    The search's points cover the band of the data's roots; the certificate's grid
+    reaches two decades beyond, where Z is an extrapolation of the fit (a fit exact
+    to 1e-13 on the points left max |Z/λ² − 1| = 2.4e-9 at 7·10³ rad/s on S&P's
+    Example 2.11).  Kept only if the certificate improves and χ stays Hurwitz.
+    """
+    lo, hi = band
+    pts = 1j * np.logspace(np.log10(lo) - 2, np.log10(hi) + 2, 4 * (G.N + 1)) * 1.0137
+    sol = _lm(G, x, pts, max_nfev)
+    ok, new = _accept(G, sol.x, band)
+    if ok and new[4] < data[4]:
+        return sol.x, new, int(sol.nfev)
+    return x, data, int(sol.nfev)
+
+
+def _shift_track(Psi, Phi, w, on, G0: _General, eps0: float, pts, band, max_nfev, steps=3):
+    """Stable equalizer of the ε-shifted problem (γ start), continued to ε = 0; None if lost."""
+    G = _General(Psi, Phi, w, on, scale=G0.scale, eps=eps0 * G0.scale)
+    x = None
+    for r in list(_gamma_starts(G))[:2]:
+        sol = _lm(G, _with_lambda(G, _params_from_roots(r), band), pts, max_nfev)
+        if _accept(G, sol.x, band)[0]:
+            x = sol.x
+            break
+    if x is None:
+        return None, 0
+    nfev = 0
+    path = list(eps0 * 10.0 ** (-np.arange(1, 3 * steps + 1) / steps)) + [0.0]
+    for e in path:
+        Ge = G0 if e == 0 else _General(Psi, Phi, w, on, scale=G0.scale, eps=e * G0.scale)
+        sol = _lm(Ge, x, pts, max_nfev)
+        nfev += int(sol.nfev)
+        if not _accept(Ge, sol.x, band)[0]:
+            return None, nfev
+        x = sol.x
+    return x, nfev
+
+
+def _gamma_starts(G: _General):
+    """Closed-loop roots of |λ| = ∞ (Remark 1 of §3.2.1 of [Thesis]_): the Hurwitz roots of γ.
+
+    γ has deg χ + 1 Hurwitz roots; one start drops each of them (largest first;
+    a dropped complex pair is replaced by one real root of its modulus).
+    """
+    try:
+        q, _ = spectral_factor(G.gamma)
+    except ValueError:
+        return
+    r = np.roots(q)
+    r = r[np.argsort(-np.abs(r))]
+    seen = set()
+    for k in range(r.size):
+        c = r[k]
+        rest = np.delete(r, k)
+        if abs(c.imag) > 1e-9 * abs(c):
+            j = int(np.argmin(np.abs(rest - np.conj(c))))
+            rest = np.concatenate([np.delete(rest, j), [-abs(c)]])
+        cand = _stable_roots(rest, G.N)
+        if cand is None:
+            continue
+        key = tuple(np.round(np.sort_complex(cand), 9))
+        if key not in seen:
+            seen.add(key)
+            yield cand
+
+
+def _random_start(G: _General, rng, band) -> np.ndarray:
+    lo, hi = band
+    N = G.N
+    out = []
+    if N % 2:
+        out.append(-np.exp(rng.uniform(np.log(lo), np.log(hi))))
+    for _ in range(N // 2):
+        om = np.exp(rng.uniform(np.log(lo), np.log(hi)))
+        z = np.exp(rng.uniform(np.log(0.05), np.log(2.0)))
+        if z < 1:
+            c = om * (-z + 1j * np.sqrt(1 - z * z))
+            out += [c, np.conj(c)]
+        else:
+            out += [-om * (z - np.sqrt(z * z - 1)), -om * (z + np.sqrt(z * z - 1))]
+    return np.array(out)
+
+
+def _slycot_start(num, den, w, on, G: _General):
+    """Closed-loop roots of slycot's H∞ design of the ε-shifted problem (scaled), or None."""
+    try:
+        from .hinf import HAVE_SLYCOT, mixsyn_closed_loop
+    except ImportError:   # pragma: no cover - hinf is part of the package
+        return None
+    if not HAVE_SLYCOT:
+        return None
+    eps = 1e-3 * G.scale if G.structure().axis else 0.0
+    try:
+        chi = mixsyn_closed_loop(num, den, w, eps, on=on)
+    except (FlexsymError, ValueError, ArithmeticError, np.linalg.LinAlgError):
+        return None
+    r = np.roots(chi) / G.scale
+    return _stable_roots(r, G.N)
+
+
+def _progress(progress, total):
+    if progress is None or progress is False:
+        return lambda k, kind: None, lambda: None
+    if callable(progress):
+        return (lambda k, kind: progress(k, total, kind)), (lambda: None)
+    from tqdm import tqdm
+
+    bar = tqdm(total=total, unit="start", leave=False, mininterval=0.5, dynamic_ncols=True,
+               desc="equalizer search")
+
+    def step(k, kind):
+        bar.n = k
+        bar.set_postfix_str(kind, refresh=False)
+        bar.refresh()
+
+    return step, bar.close
+
+
+def mixed_sensitivity_structure(num, den, weights: Weights, *, on: str = "T") -> MixedStructure:
+    """The reduced data and the degrees of the general mixed-sensitivity problem.
+
+    Parameters
+    ----------
+    num, den : array_like
+        Plant numerator and denominator, descending powers of s (proper: deg num ≤ deg den).
+    weights : Weights
+        V = α₁/β₁ and the second weight α₂/β₂ (W on T, or W_u on CS).
+    on : {"T", "KS"}
+        Whether the second weight multiplies T or C·S.
+
+    Returns
+    -------
+    MixedStructure
+        N₁/D₁ = VΦ and N₂/D₂ = WΨ (W_uΦ) reduced, the compensator order and deg χ.
+
+    Raises
+    ------
+    AssumptionError
+        When the general method does not apply (the message says which condition fails).
+
+    Examples
+    --------
+    Skogestad & Postlethwaite's Example 2.11: the performance weight's pole at −10⁻³
+    is not a plant pole, so it becomes a compensator pole (D₁ = s + 10⁻³) and
+    the optimal compensator has order n + 1 − 1 = 3 (generalized plant of order 4):
+
+    >>> Pd = np.polymul([10, 1], np.polymul([0.05, 1], [0.05, 1]))
+    >>> st = mixed_sensitivity_structure([200.0], Pd, Weights([1 / 1.5, 10], [1, 1e-3], [1.0], [1.0]),
+    ...                                  on="KS")
+    >>> st.D1, st.order, st.chi_degree
+    (array([1.   , 0.001]), 3, 6)
+
+    The reduction leaves the rational function unchanged, VΦ = N₁/D₁:
+
+    >>> s = 0.3 + 2.0j
+    >>> V = (s / 1.5 + 10) / (s + 1e-3)
+    >>> bool(np.isclose(np.polyval(st.N1, s) / np.polyval(st.D1, s), V * np.polyval(Pd, s) / Pd[0]))
+    True
+    """
+    return _General(num, den, weights, on).structure()
+
+
+class MixedBounds(NamedTuple):
+    """Lower bounds on the optimal λ of a mixed-sensitivity problem."""
+
+    lower_bound: float        # the largest of the two below
+    pointwise: float          # sup_ω of the pointwise minimum over S (S + T = 1)
+    omega_pointwise: float    # where it is attained (inf for ω → ∞)
+    interpolation: float      # Nevanlinna–Pick bound from the RHP poles and zeros (0 if none)
+
+
+def _pick_bound(points) -> float:
+    """min ‖F‖∞ over F ∈ H∞ (2×1, open RHP) with x_i F(s_i) = y_i: √λ_max(P₀⁻¹P₁) (Pick).
+
+    P₀ = [x_i x_jᴴ/(s_i + s̄_j)], P₁ = [y_i ȳ_j/(s_i + s̄_j)]; ‖F‖∞ ≤ γ implies
+    γ²P₀ − P₁ ⪰ 0 (the kernel (γ² − F(s)F(w)ᴴ)/(s + w̄) is positive), so the
+    largest generalized eigenvalue bounds γ² from below.
+    """
+    if not points:
+        return 0.0
+    s = np.array([p[0] for p in points], complex)
+    X = np.array([p[1] for p in points], complex)
+    y = np.array([p[2] for p in points], complex)
+    den = s[:, None] + np.conj(s)[None, :]
+    P0 = (X @ X.conj().T) / den
+    P1 = np.outer(y, y.conj()) / den
+    ev, U = np.linalg.eigh(0.5 * (P0 + P0.conj().T))
+    keep = ev > 1e-12 * max(ev.max(), 1e-300)
+    if not np.any(keep):
+        return 0.0
+    T = U[:, keep] / np.sqrt(ev[keep])
+    M = T.conj().T @ P1 @ T
+    return float(np.sqrt(max(0.0, np.linalg.eigvalsh(0.5 * (M + M.conj().T)).max())))
+
+
+def _bounds(G: _General) -> MixedBounds:
+    pw2, om = _pointwise_sup(G.N1, G.N2, G.Psip, G.Phip)
+    pw = float(np.sqrt(max(pw2, 0.0)))
+    rN1, rN2 = _roots(G.N1), _roots(G.N2)
+    pts = []
+    e1, e2 = np.array([1.0, 0.0]), np.array([0.0, 1.0])
+    rhp = lambda p: [r for r in np.unique(np.round(_roots(p), 10))  # noqa: E731
+                     if r.real > AXIS_TOL * max(1.0, abs(r))]
+    for z in rhp(G.Psip):       # S(z) = 1: VS(z) = V(z); W T(z) = 0 if N₂(z) = 0
+        pts.append((z, e1, np.polyval(G.N1, z) / np.polyval(G.Phip, z)))
+        if _near(z, rN2):
+            pts.append((z, e2, 0.0))
+    for p in rhp(G.Phip):       # T(p) = 1: W T(p) = W(p); VS(p) = 0 if N₁(p) = 0
+        pts.append((p, e2, np.polyval(G.N2, p) / np.polyval(G.Psip, p)))
+        if _near(p, rN1):
+            pts.append((p, e1, 0.0))
+    ip = _pick_bound(pts)
+    return MixedBounds(max(pw, ip), pw, om * G.scale if np.isfinite(om) else np.inf, ip)
+
+
+def mixed_sensitivity_bounds(num, den, weights: Weights, *, on: str = "T") -> MixedBounds:
+    """Lower bounds on min over stabilising C of sup_ω (|VS|² + |WT|²)^{1/2} (or with W_u C S).
+
+    Two bounds, each valid for every stabilising compensator:
+
+    * pointwise: S + T = 1 at every frequency, so |VS|² + |W_eff T|² ≥
+      |V|²|W_eff|²/(|V|² + |W_eff|²) (W_eff = W, or W_u/P); its supremum over ω is
+      λ₀² of (3.24) of [Thesis]_ (η/γ with the reduced data), computed exactly at
+      the critical points in u = ω²;
+    * interpolation (Nevanlinna–Pick): at an open-RHP plant zero z, S(z) = 1, so the
+      stable F = [VS; W_eff T] has VS(z) = V(z) (and W T(z) = 0); at an open-RHP plant
+      pole p, T(p) = 1; the smallest ‖F‖∞ meeting these values is the Pick bound.
+
+    Parameters
+    ----------
+    num, den : array_like
+        Plant, descending powers of s.
+    weights : Weights
+        V and the second weight.
+    on : {"T", "KS"}
+        Whether the second weight multiplies T or C·S.
+
+    Returns
+    -------
+    MixedBounds
+        ``lower_bound`` (the larger one), ``pointwise`` (with the frequency where it is
+        attained) and ``interpolation``.
+
+    Examples
+    --------
+    P = (1 − s)/((s + 1)(0.1s + 1)) has the RHP zero z = 1, where S(1) = 1: any
+    stabilising C has ‖VS‖∞ ≥ |V(1)| (maximum modulus), which the Pick bound reproduces
+    for a single interpolation point:
+
+    >>> w = Weights([0.5, 1.0], [1.0, 1e-2], [0.2], [1.0])
+    >>> b = mixed_sensitivity_bounds([-1.0, 1.0], np.polymul([1, 1], [0.1, 1]), w, on="KS")
+    >>> bool(np.isclose(b.interpolation, abs((0.5 + 1) / (1 + 1e-2))))
+    True
+
+    The pointwise bound is the supremum of |V|²|W_eff|²/(|V|² + |W_eff|²), W_eff = W_u/P:
+
+    >>> s = 1j * np.logspace(-4, 4, 20001)
+    >>> V = (0.5 * s + 1) / (s + 1e-2)
+    >>> Weff = 0.2 * (s + 1) * (0.1 * s + 1) / (1 - s)
+    >>> grid = np.sqrt(np.max(np.abs(V * Weff)**2 / (np.abs(V)**2 + np.abs(Weff)**2)))
+    >>> bool(b.pointwise >= grid), bool(np.isclose(b.pointwise, grid, rtol=1e-5))
+    (True, True)
+
+    Here it is approached as ω → ∞, where W_eff → ∞ and the bound tends to |V(∞)| = 0.5:
+
+    >>> b.omega_pointwise, round(b.pointwise, 12)
+    (inf, 0.5)
+    """
+    return _bounds(_General(num, den, weights, on))
+
+
+def mixed_sensitivity(num, den, weights: Weights, *, on: str = "T", starts: int = 20, seed: int = 0,
+                      all_starts: bool = False, max_nfev: int = 200, slycot: bool = False,
+                      progress=None, notes: tuple[str, ...] = ()) -> MinimaxResult:
+    """The optimal compensator of the SISO mixed-sensitivity problem, by the polynomial equalizer method.
+
+    Minimises ``sup_ω |V S|² + |W T|²`` (``on="T"``) or ``sup_ω |V S|² + |W_u C S|²``
+    (``on="KS"``) over all stabilising compensators C = ρ/σ of any proper plant —
+    unstable, non-minimum-phase, with poles and zeros on the imaginary axis — for
+    weights that make both blocks proper (W may be improper, as (3.26) of
+    [Thesis]_; an improper W·P or W_u makes the compensator strictly proper).
+    λ is the H∞ norm of the stacked [VS; WT] (or [VS; W_u CS]).
+
+    The problem is reduced as in :class:`MixedStructure` to the thesis's setting
+    on an augmented plant (assumption d) then holds by construction); the
+    stabilising equalizer (3.20) is found by the parametrization of §3.2.3 —
+    χ a free Hurwitz polynomial, (σ'', ρ'') from the Diophantine equation,
+    Levenberg–Marquardt on ``Z(jω_k) = λ²`` at 2(deg χ + 1) frequencies — from
+    starting points built from the problem (see Notes).  The result is certified
+    as in :func:`equalizer_certificate` (flatness of Z on a dense grid and the
+    polynomial identity) and carries the lower bounds of
+    :func:`mixed_sensitivity_bounds`.  Work is bounded: at most ``starts``
+    random starts of ``max_nfev`` evaluations after the structured ones.
+
+    Parameters
+    ----------
+    num, den : array_like
+        Plant numerator and denominator, descending powers of s (proper).
+    weights : Weights
+        V = α₁/β₁ and the second weight α₂/β₂.
+    on : {"T", "KS"}
+        Whether the second weight multiplies T or C·S.
+    starts : int
+        Number of random starts after the structured ones (≥ 0).
+    seed : int
+        Seed of the random starts (the result is reproducible).
+    all_starts : bool
+        Run every start (to measure the fraction that converge) instead of
+        returning the first stable equalizer.
+    max_nfev : int
+        Solver budget per start (and per continuation step).
+    slycot : bool
+        Also start from slycot's H∞ design of the ε-shifted problem, when slycot
+        is installed and applies.  Off by default: SB10AD's γ-iteration can run
+        without end on a badly scaled problem (Example 3.3 with τ₁ = τ₂ = 10⁻³),
+        which no timeout can interrupt in-process.
+    progress : None, bool or callable
+        True draws a tqdm bar on stderr; a callable gets ``(k, total, kind)``.
+    notes : tuple of str
+        Remarks to carry into the result (used by :func:`minimax_design`).
+
+    Returns
+    -------
+    MinimaxResult
+        The compensator ρ/σ (σ monic), λ, χ = Φσ + Ψρ and its roots, the
+        certificate, ``lower_bound``, and ``starts_tried`` / ``starts_converged``.
+
+    Raises
+    ------
+    AssumptionError
+        When the problem is outside the method (singular, an axis root of γ, a
+        degenerate coincidence of weight poles with plant roots).
+    RuntimeError
+        When no start reaches a certified stable equalizer.
+
+    Notes
+    -----
+    Starting points, in this order: (1) the Hurwitz roots of γ (the closed loop
+    for |λ| = ∞, Remark 1 of §3.2.1), one root dropped (two variants first, the
+    others after (2)); (2) for problems with
+    imaginary-axis roots, the stable equalizer of the problem shifted by
+    ε = (0.03, 0.1, 0.3)·ω_s (every axis root r → r − ε) from (1), continued to ε = 0;
+    (3) with ``slycot=True``, the closed loop of slycot's H∞ compensator of the (ε-shifted) problem;
+    (4) random closed-loop poles log-uniform over the band of the data's roots.
+    All work in the frequency scaled by ω_s, the geometric mean of the data's
+    root magnitudes, so the starts scale with the plant and the weights.
+
+    Examples
+    --------
+    Skogestad & Postlethwaite's Example 2.11 (S/KS design, KS weight 1): the optimum
+    λ ≈ 1.3659 (mixsyn's γ), a certified stable equalizer:
+
+    >>> Pd = np.polymul([10, 1], np.polymul([0.05, 1], [0.05, 1]))
+    >>> w = Weights([1 / 1.5, 10], [1, 1e-3], [1.0], [1.0])
+    >>> r = mixed_sensitivity([200.0], Pd, w, on="KS")
+    >>> round(r.lam, 6), r.converged, r.stable
+    (1.365925, True, True)
+
+    Independently of the solver: ``|VS|² + |W_u CS|² = λ²`` on a grid it never saw,
+    and χ = Φσ + Ψρ is the closed loop:
+
+    >>> s = 1j * np.geomspace(3.3e-5, 7.1e3, 997)
+    >>> P, C = 200.0 / np.polyval(Pd, s), np.polyval(r.rho, s) / np.polyval(r.sigma, s)
+    >>> S = 1 / (1 + P * C)
+    >>> Z = np.abs(w.V(s) * S)**2 + np.abs(C * S)**2   # flat to the certificate's ~5e-10
+    >>> bool(np.max(np.abs(Z / r.lam**2 - 1)) < 1e-8)
+    True
+    >>> chi = np.polyadd(np.polymul(Pd, r.sigma), 200 * r.rho) / Pd[0]   # Φ made monic
+    >>> bool(np.allclose(chi, r.chi, rtol=1e-12, atol=0))
+    True
+    >>> bool(r.lower_bound <= r.lam)
+    True
+    """
+    from ._validate import integer
+
+    starts = integer(starts, "starts", 0, 100000)
+    seed = integer(seed, "seed", 0)
+    max_nfev = integer(max_nfev, "max_nfev", 1, 10**6)
+    G = _General(num, den, weights, on)
+    band = G.band()
+    pts = 1j * np.logspace(np.log10(band[0]), np.log10(band[1]), 2 * (G.N + 1)) * 1.0137
+    bounds = _bounds(G)
+    st = G.structure()
+    rng = np.random.default_rng(seed)
+    gamma = [("gamma", r) for r in _gamma_starts(G)]
+    plan = gamma[:2] + ([("shift", e) for e in (0.03, 0.1, 0.3)] if st.axis else []) + gamma[2:]
+    if slycot:
+        plan.append(("slycot", None))
+    plan += [("random", None)] * starts
+    step, close = _progress(progress, len(plan))
+    tried = conv = nfev = 0
+    best = first = None
+    try:
+        for k, (kind, item) in enumerate(plan):
+            step(k, kind)
+            if kind == "shift":
+                x, nf = _shift_track(num, den, weights, on, G, item, pts, band, max_nfev)
+                nfev += nf
+                tried += 1
+                if x is None:
+                    continue
+                ok, data = _accept(G, x, band)
+            else:
+                if kind == "gamma":
+                    r0 = item
+                elif kind == "slycot":
+                    r0 = _slycot_start(num, den, weights, on, G)
+                    if r0 is None:
+                        continue
+                else:
+                    r0 = _random_start(G, rng, band)
+                sol = _lm(G, _with_lambda(G, _params_from_roots(r0), band), pts, max_nfev)
+                nfev += int(sol.nfev)
+                tried += 1
+                x = sol.x
+                ok, data = _accept(G, x, band)
+            if best is None or data[4] < best[1][4]:
+                best = (x, data, kind)
+            if ok:
+                conv += 1
+                if first is None:
+                    first = (x, data, kind)
+                    if not all_starts:
+                        break
+        step(len(plan), "done")
+    finally:
+        close()
+    if first is None:
+        raise RuntimeError(f"no stable equalizer found from {tried} starts (best max deviation "
+                           f"{best[1][4]:.3g})" if best else "no start could be evaluated")
+    x, data, kind = first
+    x, data, nf = _polish(G, x, data, band, max_nfev)
+    nfev += nf
+    sig, rho, chi, lam, dev, res = data
+    return _general_result(G, x, sig, rho, lam, dev, res, kind, nfev, bounds, tried, conv, notes)
+
+
+def _general_result(G: _General, x, sig2, rho2, lam, dev, res, kind, nfev, bounds, tried, conv, notes):
+    un = lambda p: _scale_poly(p, 1.0 / G.scale)  # noqa: E731
+    sigma = un(polymul(G.D1, sig2))
+    rho = un(polymul(G.D2, rho2))
+    Psi, Phi = G.Psi0, G.Phi0
+    lead = sigma[0]
+    sigma, rho = sigma / lead, rho / lead
+    chi = polyadd(polymul(Phi, sigma), polymul(Psi, rho))
+    poles = np.roots(chi)
+    stable = bool(np.all(poles.real < 0))
+    conv_ok = bool(dev <= _EQ_DEV_TOL and res <= _EQ_RES_TOL)
+    extra = list(notes)
+    if lam < bounds.lower_bound * (1 - 1e-8):
+        extra.append(f"λ = {lam:.10g} is below the lower bound {bounds.lower_bound:.10g}: "
+                     "a numerical inconsistency")
+    return MinimaxResult(float(lam), sigma, rho, chi, poles, stable, dev, res, conv_ok,
+                         f"general mixed sensitivity ({kind} start)", int(nfev), np.asarray(x),
+                         lower_bound=bounds.lower_bound, starts_tried=tried, starts_converged=conv,
+                         on=G.on, notes=tuple(extra))

@@ -61,7 +61,6 @@ from flexsym.minimax import (  # noqa: E402
     double_integrator_weights,
     flexible_weights,
     lambda0,
-    lambda0_closed_form,
     minimax_design,
     minimax_direct,
     minimax_parametrized,
@@ -70,7 +69,7 @@ from flexsym.model import BeamModel  # noqa: E402
 from flexsym.plots import equalizer_plot, mixsyn_trend_plot, pole_map_plot, step_bode_plot  # noqa: E402
 from flexsym.thesis import beam_3ft  # noqa: E402
 from flexsym.thesis.printed import (  # noqa: E402  (the printed data, typed once)
-    P4_EXAMPLE_3_3, TABLE_3_1, TABLE_3_2, TABLE_3_3_MINIMAX,
+    P4_EXAMPLE_3_3, TABLE_3_1, TABLE_3_2, TABLE_3_3_MINIMAX, lambda0_closed_form,
 )
 
 T_START = time.perf_counter()

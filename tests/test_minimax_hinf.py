@@ -100,10 +100,34 @@ def test_mixsyn_design_argument_errors():
         mixsyn_design(num, den, w, 1e-2, realization="nope")
     with pytest.raises(TypeError):
         mixsyn_design(num, den, w, 1e-2, bogus=1)
-    # W·P improper (a₂ > b₂ + e): refused before any solver call
-    bad = Weights(w.alpha1, w.beta1, np.r_[w.alpha2, 0.0], w.beta2)
-    with pytest.raises(ValueError, match="improper"):
-        mixsyn_design(num, den, bad, 1e-2)
+    with pytest.raises(ValueError, match="on must be"):
+        mixsyn_design(num, den, w, 1e-2, on="S")
+
+
+@needs_slycot
+def test_mixsyn_design_small_and_unstable_problems():
+    """Issue 14: a 1×1 problem raised TypeError (mpmath's eig); augw hung on an unstable plant."""
+    h = mixsyn_design([1.0], [1.0, 1.0], Weights([1.0], [1.0], [0.5, 0.5], [1.0]), 0.0)
+    assert h.stable and abs(h.achieved / h.gamma - 1) < 1e-3
+    with pytest.raises(HinfError, match="not stabilisable"):
+        mixsyn_design([1.0], [1.0, -1.0], Weights([1.0], [1.0], [0.5, 0.5], [1.0]), 0.0)
+    h = mixsyn_design([1.0], [1.0, -1.0], Weights([1.0], [1.0], [0.5, 0.5], [1.0]), 0.0,
+                      realization="minimal")
+    assert h.stable and abs(h.achieved / h.gamma - 1) < 1e-3
+
+
+@needs_slycot
+def test_mixsyn_design_lifts_an_improper_control_weight():
+    """W_u = 0.1(s + 2) is improper: SB10AD gets P·F, W_u·F with F = 1/(s + a); its γ is the
+    optimum of the original problem, which the polynomial equalizer method finds directly."""
+    from flexsym.minimax import mixed_sensitivity
+
+    w = Weights([1.0], [1.0, 0.1], [0.1, 0.2], [1.0])
+    h = mixsyn_design([1.0], [1.0, 1.0], w, 0.0, on="KS")
+    r = mixed_sensitivity([1.0], [1.0, 1.0], w, on="KS")
+    assert h.stable and r.stable and r.converged
+    assert abs(h.gamma / r.lam - 1) < 1e-6     # SB10AD's γ-iteration stops within ~1e-8
+    assert len(r.sigma) > len(r.rho)            # the optimum rolls off: K·S must stay proper
 
 
 def test_equalizer_plot_draws_the_flat_line():

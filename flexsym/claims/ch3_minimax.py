@@ -15,7 +15,6 @@ from ..minimax import (
     equalizer_cost,
     flexible_weights,
     lambda0,
-    lambda0_closed_form,
     minimax_design,
     minimax_direct,
     minimax_parametrized,
@@ -31,12 +30,13 @@ from ..thesis.printed import (
     TABLE_3_3_MINIMAX,
     TABLE_3_3_STATESPACE,
     TABLE_3_4,
+    lambda0_closed_form,
 )
 from . import Finding, Outcome, Verdict, claim
 from .calibration import spread
 from .compare import THESIS_READING, agrees, match, upper_half
 
-__all__: list[str] = []
+__all__ = ["design_ex33"]
 
 CH = "CH3"
 BEAM = beam_3ft()
@@ -126,6 +126,16 @@ def _design_ex33(tau1, tau2):
                              float(np.exp(np.log(0.1) + s * np.log(tau2 / 0.1))))
             for s in np.linspace(0.0, 1.0, 41)]
     return minimax_track(num, den, path, start)
+
+
+def design_ex33(tau1: float, tau2: float):
+    """The minimax design of Example 3.3 for (τ₁, τ₂), as the claims of Tables 3.2–3.3 compute it.
+
+    Designed on P_4 as printed (line 867 of the text): the stable equalizer for τ = (0.5, 0.1) from
+    40 seeded starts, other τ by continuation from it (``minimax_track``); cached per process.
+    Returns the ``flexsym.minimax.MinimaxResult`` (``rho``/``sigma``: the compensator).
+    """
+    return _design_ex33(float(tau1), float(tau2))
 
 
 @functools.lru_cache(maxsize=None)

@@ -17,8 +17,8 @@ derivations) are built here too: (2.4), (2.9)–(2.14) (:func:`hamilton_equation
 (2.20)–(2.21) (:func:`model_matrices`), (3.8)–(3.15) and Lemma 3.1
 (:func:`an`, :func:`dn`, :func:`recursion`, :func:`reversed_form`, :func:`lemma31`),
 the block matrix (2.32) (:func:`augmented_system`), the departure angles of
-Lemmas 3.3–3.5 and Theorem 3.3 (:func:`departure_angles`) and (4.9)–(4.11) of
-Theorem 4.2 (:func:`theorem_4_2`).
+Lemmas 3.3–3.5 and Theorem 3.3 (:func:`departure_angles`), the closed form (3.27)
+of λ₀ (:func:`lambda0_closed_form`) and (4.9)–(4.11) of Theorem 4.2 (:func:`theorem_4_2`).
 
 References
 ----------
@@ -54,7 +54,7 @@ __all__ = [
     "TABLE_3_6_NOMINAL", "TABLE_3_6_PERTURBED", "EXAMPLE_4_2", "TABLE_4_1", "TABLE_4_2",
     "hamilton_equations", "mode_shape", "characteristic", "Phi_closed_form", "model_matrices",
     "an", "dn", "recursion", "reversed_form", "lemma31",
-    "augmented_system", "departure_angles", "theorem_4_2",
+    "augmented_system", "departure_angles", "theorem_4_2", "lambda0_closed_form",
 ]
 
 
@@ -512,6 +512,20 @@ def lemma31(n: int, *, product: bool = False) -> tuple[sp.Expr, sp.Expr]:
     num = k * red(sy.s**2 + w**2 for w in sy.omega)
     den = sy.s**2 * red(sy.s**2 + q**2 for q in p)
     return num, den
+
+
+def lambda0_closed_form(tau1: float | None = None, tau2: float | None = None):
+    """(3.27) as printed (line 769): λ₀ = τ₁²τ₂⁴/(τ₁² + τ₁⁴τ₂⁴), in the symbols tau1, tau2.
+
+    With ``tau1`` and ``tau2`` given, its value (float).  The claim
+    ``ch3.minimax.lambda0`` compares it with λ₀ of (3.24) computed by
+    :func:`flexsym.minimax.lambda0`.
+    """
+    t1, t2 = sp.symbols("tau1 tau2", positive=True)
+    expr = t1**2 * t2**4 / (t1**2 + t1**4 * t2**4)
+    if tau1 is None and tau2 is None:
+        return expr
+    return float(expr.subs({t1: tau1, t2: tau2}))
 
 
 def augmented_system() -> dict[str, Any]:
