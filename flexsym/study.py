@@ -57,9 +57,9 @@ Reproducibility
 ---------------
 The samples are cut into chunks of ``chunk`` samples (cells for a grid); chunk i draws
 its numbers from ``numpy.random.default_rng(SeedSequence(seed).spawn(n_chunks)[i])``.
-A chunk's numbers depend only on the seed, the spec and i — never on which worker runs
-it or when — and the rows are assembled in chunk order, so the table is byte-identical
-with any number of workers, on a ``distributed.LocalCluster`` (one worker per core by
+A chunk's numbers depend only on the seed, the spec (``chunk`` included: another chunk
+size draws other numbers) and i — never on which worker runs it or when — and the rows
+are assembled in chunk order, so the table is byte-identical with any number of workers, on a ``distributed.LocalCluster`` (one worker per core by
 default) or on an existing cluster given by its scheduler address.
 
 Spec (TOML)
