@@ -33,6 +33,9 @@ __all__ = [
     "load_all",
     "select",
     "run_claims",
+    "run_all",
+    "Job",
+    "EXPECTED_SECONDS",
     "CHAPTER_MODULES",
 ]
 
@@ -239,6 +242,67 @@ def _run_by_ids(claim_ids: list[str], figure_dir):
     return out
 
 
+@dataclass(frozen=True)
+class Job:
+    """Work that is not a claim (a derivation, a notebook), run by :func:`run_all` beside them.
+
+    ``func(*args)`` is called in a worker process, so ``func`` must be a module-level
+    function (the pool pickles it by name) and ``args`` picklable; its return value is
+    handed back.  ``cost`` is the expected time in seconds, used only to order the work.
+    """
+
+    id: str
+    func: Callable
+    args: tuple = ()
+    cost: float = 1.0
+
+
+EXPECTED_SECONDS: dict[str, float] = {
+    "ch3.ex3.2.convergence": 61, "ch3.table3.2.tau1.6": 38, "ch3.nmp_trend": 44, "ch3.eq3.8": 30,
+    "ch3.minimax.mixsyn": 14, "ch3.leadlag.lead_unstable": 6, "ch2.eq2.17": 5,
+    "ch3.leadlag.design_procedure": 5, "ch3.table3.4": 5, "ch3.table3.3.statespace.fit": 5,
+    "ch3.thm3.1.part2": 5, "ch2.eq2.18": 4, "prose.minimax_orders": 4, "ch3.table3.6.nominal": 3,
+    "ch4.thm4.1": 3, "ch2.spillover.eq2.32": 3, "ch3.exact.poles": 3, "ch3.table3.2.tau0.5": 2,
+    "ch4.example4.2.optimum": 2, "ch3.thm3.1.part3": 2, "ch4.thm4.2": 2, "ch2.hamilton.pde": 2,
+    "ch2.hamilton.bc": 2, "ch3.thm3.1.part1": 2, "ch2.k_asymptotic": 2, "ch3.ex3.5.kstable": 1,
+    "ch2.beam_3ft": 1,
+}
+"""Expected seconds of the slower claims on the quiet 2-core machine, for ordering only.
+
+The first four are those of issue 16; the others a loaded full run's, scaled by the ratio
+of the slowest claim's times.
+
+:func:`run_all` starts the costliest tasks first; a claim not listed here counts
+1 s.  ``flexsym reproduce`` overrides these with the timings of the
+previous report in its output directory, when there is one.  Wrong numbers cost time,
+never a result: the report does not depend on the order.
+"""
+
+_DEFAULT_SECONDS = 1.0
+
+
+def _run_job(job: Job):
+    """Worker side of a :class:`Job`: its value, or a one-line error (never raises)."""
+    import mpmath
+    import numpy as np
+
+    prec, err = mpmath.mp.prec, np.geterr()
+    try:
+        return job.func(*job.args)
+    except Exception as exc:  # a crash is reported, never aborts the run
+        return f"{job.id}: ERROR {type(exc).__name__}: {exc}"
+    finally:  # a job leaves the worker's global numeric state as it found it
+        mpmath.mp.prec = prec
+        np.seterr(**err)
+
+
+def _run_task(task):
+    """Worker entry: a list of claim ids (one task) or a :class:`Job`."""
+    if isinstance(task, Job):
+        return _run_job(task)
+    return _run_by_ids(task[0], task[1])
+
+
 def _tasks(claims: list[Claim]) -> list[list[str]]:
     """One task per claim, except that the claims of a group form one task (at its first)."""
     tasks: list[list[str]] = []
@@ -254,46 +318,107 @@ def _tasks(claims: list[Claim]) -> list[list[str]]:
     return tasks
 
 
+def _schedule(tasks: list, costs: list[float]) -> list[int]:
+    """Indices of ``tasks`` costliest first (ties in the given order): longest processing time.
+
+    >>> _schedule(["a", "b", "c", "d"], [1.0, 5.0, 1.0, 3.0])
+    [1, 3, 0, 2]
+    """
+    return sorted(range(len(tasks)), key=lambda i: -costs[i])
+
+
 def run_claims(claims: Iterable[Claim], ctx: ClaimContext | None = None,
                progress: Callable[[int, int, Claim], None] | None = None,
-               jobs: int = 1) -> list[ClaimResult]:
+               jobs: int = 1, costs: dict[str, float] | None = None) -> list[ClaimResult]:
     """Run ``claims``; ``progress(k, total, claim)`` is called as they start (or finish).
 
-    With ``jobs > 1`` independent claims run in that many worker processes; the
-    results are returned in the order of ``claims`` whatever order they finish
-    in, so the report does not depend on ``jobs``.
+    With ``jobs > 1`` independent claims run in that many worker processes, the
+    costliest first (see :func:`run_all`); the results are returned in the order
+    of ``claims`` whatever order they finish in, so the report does not depend on
+    ``jobs``.
+    """
+    return run_all(claims, (), ctx, progress=progress, jobs=jobs, costs=costs)[0]
+
+
+def run_all(claims: Iterable[Claim], extra: Iterable[Job] = (), ctx: ClaimContext | None = None,
+            progress: Callable[[int, int, object], None] | None = None, jobs: int = 1,
+            costs: dict[str, float] | None = None) -> tuple[list[ClaimResult], list]:
+    """Run ``claims`` and the ``extra`` jobs, in one pool of ``jobs`` worker processes.
+
+    Parameters
+    ----------
+    claims : iterable of Claim
+    extra : iterable of Job
+        Other work (derivations, notebooks) scheduled together with the claims.
+    ctx : ClaimContext, optional
+    progress : callable, optional
+        ``progress(k, total, item)``, called as claims and jobs finish.
+    jobs : int
+        Worker processes; 1 runs everything here, claims first, in the given order.
+    costs : dict, optional
+        Expected seconds per claim id (over :data:`EXPECTED_SECONDS`).  With
+        ``jobs > 1`` the tasks (a claim, a group of claims, a job) start costliest
+        first, so that the longest ones do not finish last on one worker.
+
+    Returns
+    -------
+    tuple
+        The :class:`ClaimResult` list in the order of ``claims`` and the values of
+        the ``extra`` jobs in their order, whatever order they finished in.
     """
     ctx = ctx or ClaimContext()
-    claims = list(claims)
+    claims, extra = list(claims), list(extra)
     if isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1:
         raise ValueError(f"jobs must be an integer >= 1, got {jobs!r}")
+    total = len(claims) + len(extra)
     results: list[ClaimResult] = []
-    if jobs == 1 or len(claims) <= 1:
+    values: list = []
+    if jobs == 1 or total <= 1:
         for k, c in enumerate(claims):
             if progress is not None:
-                progress(k, len(claims), c)
+                progress(k, total, c)
             results.append(_run_one(c, ctx))
+        for k, job in enumerate(extra, len(claims)):
+            if progress is not None:
+                progress(k, total, job)
+            values.append(_run_job(job))
     else:
         import concurrent.futures as cf
         import multiprocessing
 
+        expected = {**EXPECTED_SECONDS, **(costs or {})}
         by_id = {c.id: c for c in claims}
         done: dict[str, ClaimResult] = {}
+        finished: dict[int, object] = {}
+        groups = _tasks(claims)
+        tasks: list = [(ids, ctx.figure_dir) for ids in groups] + extra
+        cost = [sum(expected.get(cid, _DEFAULT_SECONDS) for cid in ids) for ids in groups]
+        cost += [job.cost for job in extra]
         mp = multiprocessing.get_context("spawn")
-        tasks = _tasks(claims)
         with cf.ProcessPoolExecutor(max_workers=jobs, mp_context=mp) as pool:
-            futs = {pool.submit(_run_by_ids, ids, ctx.figure_dir): ids for ids in tasks}
+            futs = {pool.submit(_run_task, tasks[i]): i for i in _schedule(tasks, cost)}
             for fut in cf.as_completed(futs):
+                i = futs[fut]
+                if i >= len(groups):  # a job
+                    job = extra[i - len(groups)]
+                    try:
+                        finished[i - len(groups)] = fut.result()
+                    except Exception as exc:  # a worker that died is reported, never aborts
+                        finished[i - len(groups)] = f"{job.id}: ERROR worker failed: {exc}"
+                    if progress is not None:
+                        progress(len(done) + len(finished), total, job)
+                    continue
                 try:
                     parts = fut.result()
                 except Exception as exc:  # a worker that died is reported, never aborts
                     parts = [(cid, Outcome(Verdict.ERROR, "", "", f"worker failed: {exc}"), 0.0)
-                             for cid in futs[fut]]
+                             for cid in groups[i]]
                 for cid, outcome, secs in parts:
                     done[cid] = ClaimResult(by_id[cid], outcome, secs)
                     if progress is not None:
-                        progress(len(done), len(claims), by_id[cid])
+                        progress(len(done) + len(finished), total, by_id[cid])
         results = [done[c.id] for c in claims]
-    if progress is not None and claims:
-        progress(len(claims), len(claims), claims[-1])
-    return results
+        values = [finished[k] for k in range(len(extra))]
+    if progress is not None and total:
+        progress(total, total, extra[-1] if extra else claims[-1])
+    return results, values

@@ -84,24 +84,81 @@ def _check_out(out: Path) -> Path:
     return out
 
 
+def _previous_seconds(out: Path) -> dict[str, float]:
+    """Per-claim seconds of the report already in ``out`` (empty if none or unreadable).
+
+    Used only to order the work of this run: the longest claims start first.
+    """
+    import json
+
+    try:
+        doc = json.loads((out / "claims.json").read_text(encoding="utf-8"))
+        return {str(c["id"]): float(c["seconds"]) for c in doc["claims"] if "seconds" in c}
+    except (OSError, ValueError, KeyError, TypeError):
+        return {}
+
+
+def _artifact_jobs(reg, stage: Path, derivations: bool, notebooks: bool):
+    """The derivations and notebooks as jobs of the claims' pool, and fixed status lines.
+
+    Returns ``(slots, jobs)``: ``slots`` is the list of status lines in report order, a
+    job's place holding its index into ``jobs``.
+    """
+    from ..report import artifacts as art
+
+    slots: list = []
+    jobs = []
+
+    def add(job_id, func, *args):
+        slots.append(len(jobs))
+        jobs.append(reg.Job(job_id, func, args, art.EXPECTED_SECONDS.get(job_id, 10.0)))
+
+    if derivations:
+        scripts = art.derivation_scripts()
+        if scripts is None:
+            slots.append("derivations: not found (flexsym is not run from a source checkout)")
+        else:
+            (stage / "derivations").mkdir(parents=True, exist_ok=True)
+            for script in scripts:
+                add(f"derivations/{script.stem}", art.build_derivation, script,
+                    stage / "derivations")
+    if notebooks:
+        paths = art.notebook_paths()
+        if paths is None:
+            slots.append("notebooks: not found (flexsym is not run from a source checkout)")
+        else:
+            error, mathjax_url = art.prepare_notebooks(stage / "notebooks")
+            if error is not None:
+                slots.append(error)
+            else:
+                for path in paths:
+                    add(f"notebooks/{path.stem}", art.execute_notebook, path,
+                        stage / "notebooks", mathjax_url)
+                if mathjax_url is None:
+                    slots.append(art.NO_MATHJAX)
+    return slots, jobs
+
+
 def _run(args, reg, selected, stage: Path):
-    """Run the claims (and the derivations and notebooks) into the staging directory."""
+    """Run the claims, derivations and notebooks (one pool) into the staging directory.
+
+    The costliest tasks start first (expected seconds: the previous report in OUT, else
+    :data:`flexsym.claims.EXPECTED_SECONDS` and
+    :data:`flexsym.report.artifacts.EXPECTED_SECONDS`); nothing written depends on it.
+    """
     from ..report import write_report
 
     ctx = reg.ClaimContext(figure_dir=stage / "figures")
-    progress = None if args.quiet else progress_printer()
-    jobs = min(_usable_cpus(), len(selected)) if args.jobs == "auto" else args.jobs
-    results = reg.run_claims(selected, ctx, progress=progress, jobs=max(1, jobs))
+    progress = None if args.quiet else progress_printer(unit="task")
     full = args.only is None and args.claim is None
-    extras = []
-    if args.derivations if args.derivations is not None else full:
-        from ..report.artifacts import build_derivations
-
-        extras += build_derivations(stage / "derivations")
-    if args.notebooks if args.notebooks is not None else full:
-        from ..report.artifacts import execute_notebooks
-
-        extras += execute_notebooks(stage / "notebooks")
+    slots, jobs_ = _artifact_jobs(reg, stage,
+                                  args.derivations if args.derivations is not None else full,
+                                  args.notebooks if args.notebooks is not None else full)
+    tasks = len(selected) + len(jobs_)
+    jobs = min(_usable_cpus(), tasks) if args.jobs == "auto" else args.jobs
+    results, values = reg.run_all(selected, jobs_, ctx, progress=progress, jobs=max(1, jobs),
+                                  costs=_previous_seconds(Path(args.out)))
+    extras = [values[s] if isinstance(s, int) else s for s in slots]
     for line in extras:
         print(line)
     write_report(results, stage, timings=not args.no_timings, artifacts=extras)
@@ -131,14 +188,16 @@ def _publish(stage: Path, out: Path) -> None:
 def register(subparsers) -> None:
     sub = subparsers
     r = sub.add_parser("reproduce", help="check every registered claim and write the report")
-    r.add_argument("--out", default="reproduce-out", help="output directory (default reproduce-out)")
+    r.add_argument("--out", default="reproduce-out",
+                   help="output directory (default reproduce-out)")
     r.add_argument("--list", action="store_true", help="print the ledger of claims and exit")
     r.add_argument("--only", metavar="CHAPTER", help="run one chapter, e.g. CH2")
     r.add_argument("--claim", metavar="ID", action="append",
                    help="run this claim (repeat for several)")
     r.add_argument("--quiet", action="store_true", help="no progress bar")
     r.add_argument("--jobs", type=_jobs, default="auto",
-                   help="run claims in N worker processes (default auto: one per usable CPU, "
+                   help="run claims, derivations and notebooks in N worker processes, the longest "
+                        "first (default auto: one per usable CPU, "
                         f"here {_usable_cpus()}); the report does not depend on N")
     r.add_argument("--derivations", action=argparse.BooleanOptionalAction, default=None,
                    help="build derivations/*.tex (+ PDF) into OUT/derivations (default: full runs)")

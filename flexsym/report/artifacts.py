@@ -24,7 +24,9 @@ import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 
-__all__ = ["project_root", "build_derivations", "execute_notebooks", "mathjax_source"]
+__all__ = ["project_root", "derivation_scripts", "build_derivations", "build_derivation",
+           "notebook_paths", "prepare_notebooks", "execute_notebooks", "execute_notebook",
+           "mathjax_source", "EXPECTED_SECONDS", "NO_MATHJAX"]
 
 _MATHJAX_JS = "tex-svg-full.js"
 
@@ -58,31 +60,69 @@ def project_root() -> Path | None:
     return root if (root / "derivations").is_dir() and (root / "notebooks").is_dir() else None
 
 
+EXPECTED_SECONDS: dict[str, float] = {
+    "derivations/ch2_configurations": 15.0, "derivations/ch2_hamilton_beam": 10.0,
+    "derivations/ch2_modes": 10.0, "derivations/ch3_departure_angles": 10.0,
+    "derivations/ch3_exact_pde": 15.0, "derivations/ch3_numerator_an": 15.0,
+    "derivations/ch4_placement": 10.0,
+    "notebooks/ch2_beam_model": 15.0, "notebooks/ch2_spillover": 15.0,
+    "notebooks/ch3_leadlag": 15.0, "notebooks/ch3_minimax": 30.0,
+    "notebooks/ch3_zero_loci": 15.0, "notebooks/ch4_sensor_placement": 15.0,
+}
+"""Expected seconds of each derivation and notebook (a full run on the 2-core machine).
+
+Used only to order the work of ``flexsym reproduce`` (costliest first); an entry not
+listed counts 10 s.
+"""
+
+
+def derivation_scripts() -> list[Path] | None:
+    """The ``derivations/ch*.py`` scripts of the checkout, sorted; None without a checkout."""
+    root = project_root()
+    return None if root is None else sorted((root / "derivations").glob("ch*.py"))
+
+
+def build_derivation(script: Path, out_dir: Path) -> str:
+    """Run one derivation script into ``out_dir`` (.tex, and .pdf with a TeX engine).
+
+    Parameters
+    ----------
+    script : pathlib.Path
+        A ``derivations/ch*.py`` script (its ``main(["--out", out_dir])`` is called).
+    out_dir : pathlib.Path
+        Where the .tex (and .pdf) go; created if needed.
+
+    Returns
+    -------
+    str
+        The status line, ``"<stem>: all checks pass"`` (plus the reason when no PDF was
+        made), ``"<stem>: A CHECK FAILED"`` or ``"<stem>: ERROR <exception>"``.
+    """
+    script, out_dir = Path(script), Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    spec = importlib.util.spec_from_file_location(f"_derivation_{script.stem}", script)
+    mod = importlib.util.module_from_spec(spec)
+    buf = io.StringIO()
+    try:
+        with contextlib.redirect_stdout(buf), contextlib.redirect_stderr(buf):
+            spec.loader.exec_module(mod)
+            rc = mod.main(["--out", str(out_dir)])
+    except Exception as exc:  # reported, never aborts the report
+        return f"{script.stem}: ERROR {type(exc).__name__}: {exc}"
+    for junk in ("aux", "fls", "fdb_latexmk"):  # latexmk's bookkeeping, not part of the report
+        (out_dir / f"{script.stem}.{junk}").unlink(missing_ok=True)
+    pdf = (out_dir / f"{script.stem}.pdf").is_file()
+    note = "" if pdf else " (no PDF: " + (buf.getvalue().strip().splitlines() or ["?"])[-1] + ")"
+    return f"{script.stem}: {'all checks pass' if rc == 0 else 'A CHECK FAILED'}{note}"
+
+
 def build_derivations(out_dir: Path) -> list[str]:
     """Run every ``derivations/ch*.py`` into ``out_dir`` (.tex, and .pdf with a TeX engine)."""
-    root = project_root()
-    if root is None:
+    scripts = derivation_scripts()
+    if scripts is None:
         return ["derivations: not found (flexsym is not run from a source checkout)"]
-    out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    lines = []
-    for script in sorted((root / "derivations").glob("ch*.py")):
-        spec = importlib.util.spec_from_file_location(f"_derivation_{script.stem}", script)
-        mod = importlib.util.module_from_spec(spec)
-        buf = io.StringIO()
-        try:
-            with contextlib.redirect_stdout(buf), contextlib.redirect_stderr(buf):
-                spec.loader.exec_module(mod)
-                rc = mod.main(["--out", str(out_dir)])
-        except Exception as exc:  # reported, never aborts the report
-            lines.append(f"{script.stem}: ERROR {type(exc).__name__}: {exc}")
-            continue
-        for junk in ("aux", "fls", "fdb_latexmk"):  # latexmk's bookkeeping, not part of the report
-            (out_dir / f"{script.stem}.{junk}").unlink(missing_ok=True)
-        pdf = (out_dir / f"{script.stem}.pdf").is_file()
-        note = "" if pdf else " (no PDF: " + (buf.getvalue().strip().splitlines() or ["?"])[-1] + ")"
-        lines.append(f"{script.stem}: {'all checks pass' if rc == 0 else 'A CHECK FAILED'}{note}")
-    return lines
+    Path(out_dir).mkdir(parents=True, exist_ok=True)
+    return [build_derivation(script, out_dir) for script in scripts]
 
 
 def mathjax_source() -> Path | None:
@@ -129,6 +169,88 @@ def _html_exporter():
                         template_file="flexsym_offline.html.j2")
 
 
+def prepare_notebooks(out_dir: Path) -> tuple[str | None, str | None]:
+    """Check that notebooks can be executed and copy MathJax into ``out_dir``.
+
+    Returns
+    -------
+    tuple
+        ``(error, mathjax_url)``: a status line if nothing can be executed (a missing
+        package), else None; the relative URL of the MathJax copy, or None when
+        ``django-static-mathjax`` is missing (the math then stays TeX source).
+    """
+    try:
+        import jupytext  # noqa: F401
+        import nbformat  # noqa: F401
+        from jupyter_client import KernelManager  # noqa: F401
+        from nbclient import NotebookClient  # noqa: F401
+        _html_exporter()
+    except ImportError as exc:
+        return (f"notebooks: not executed ({exc.name} is not installed; "
+                "pip install 'flexsym[notebooks]')"), None
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    return None, _copy_mathjax(out_dir)
+
+
+NO_MATHJAX = ("notebooks: math shown as TeX source (no MathJax to typeset it offline; "
+              "pip install 'flexsym[notebooks]')")
+
+
+def execute_notebook(path: Path, out_dir: Path, mathjax_url: str | None,
+                     timeout: int = 900) -> str:
+    """Execute one notebook with a real kernel and save it as ``out_dir/<name>.html``.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        A Jupytext percent-format notebook.
+    out_dir : pathlib.Path
+        Where the HTML page goes (see :func:`prepare_notebooks` for MathJax).
+    mathjax_url : str or None
+        URL of MathJax relative to the page, from :func:`prepare_notebooks`.
+    timeout : int
+        Seconds allowed per cell.
+
+    Returns
+    -------
+    str
+        ``"<name>: executed"`` or ``"<name>: FAILED: <error>"`` (the partially
+        executed notebook is written all the same).
+    """
+    import jupytext
+    import nbformat
+    from jupyter_client import KernelManager
+    from nbclient import NotebookClient
+
+    path, out_dir = Path(path), Path(out_dir)
+    nb = jupytext.read(path)
+    try:
+        with tempfile.TemporaryDirectory(prefix="flexsym-kernel-") as sock:
+            # local IPC sockets: nothing listens on TCP (and ipykernel has no warning to print)
+            km = KernelManager(kernel_name="python3", transport="ipc",
+                               ip=os.path.join(sock, "k"))
+            try:
+                NotebookClient(nb, km=km, timeout=timeout,
+                               resources={"metadata": {"path": str(path.parent)}}).execute()
+            finally:  # the client does not own km, so it leaves the kernel running
+                if km.has_kernel:
+                    km.shutdown_kernel(now=True)
+        status = "executed"
+    except Exception as exc:  # the partially executed notebook is still written
+        status = f"FAILED: {type(exc).__name__}"
+    body, _ = _html_exporter().from_notebook_node(nbformat.from_dict(nb),
+                                                  resources={"flexsym_mathjax": mathjax_url})
+    (out_dir / f"{path.stem}.html").write_text(body, encoding="utf-8")
+    return f"{path.stem}: {status}"
+
+
+def notebook_paths() -> list[Path] | None:
+    """The ``notebooks/*.py`` of the checkout, sorted; None without a checkout."""
+    root = project_root()
+    return None if root is None else sorted((root / "notebooks").glob("*.py"))
+
+
 def execute_notebooks(out_dir: Path, timeout: int = 900,
                       paths: Sequence[Path] | None = None) -> list[str]:
     """Execute notebooks with a real kernel and save each as HTML in ``out_dir``.
@@ -151,43 +273,13 @@ def execute_notebooks(out_dir: Path, timeout: int = 900,
         offline (``django-static-mathjax`` missing).
     """
     if paths is None:
-        root = project_root()
-        if root is None:
+        paths = notebook_paths()
+        if paths is None:
             return ["notebooks: not found (flexsym is not run from a source checkout)"]
-        paths = sorted((root / "notebooks").glob("*.py"))
-    try:
-        import jupytext
-        import nbformat
-        from jupyter_client import KernelManager
-        from nbclient import NotebookClient
-        exporter = _html_exporter()
-    except ImportError as exc:
-        return [f"notebooks: not executed ({exc.name} is not installed; pip install 'flexsym[notebooks]')"]
-    out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    mathjax_url = _copy_mathjax(out_dir)
-    lines = []
-    for path in map(Path, paths):
-        nb = jupytext.read(path)
-        try:
-            with tempfile.TemporaryDirectory(prefix="flexsym-kernel-") as sock:
-                # local IPC sockets: nothing listens on TCP (and ipykernel has no warning to print)
-                km = KernelManager(kernel_name="python3", transport="ipc",
-                                   ip=os.path.join(sock, "k"))
-                try:
-                    NotebookClient(nb, km=km, timeout=timeout,
-                                   resources={"metadata": {"path": str(path.parent)}}).execute()
-                finally:  # the client does not own km, so it leaves the kernel running
-                    if km.has_kernel:
-                        km.shutdown_kernel(now=True)
-            status = "executed"
-        except Exception as exc:  # the partially executed notebook is still written
-            status = f"FAILED: {type(exc).__name__}"
-        body, _ = exporter.from_notebook_node(nbformat.from_dict(nb),
-                                              resources={"flexsym_mathjax": mathjax_url})
-        (out_dir / f"{path.stem}.html").write_text(body, encoding="utf-8")
-        lines.append(f"{path.stem}: {status}")
+    error, mathjax_url = prepare_notebooks(out_dir)
+    if error is not None:
+        return [error]
+    lines = [execute_notebook(path, out_dir, mathjax_url, timeout) for path in map(Path, paths)]
     if mathjax_url is None:
-        lines.append("notebooks: math shown as TeX source (no MathJax to typeset it offline; "
-                     "pip install 'flexsym[notebooks]')")
+        lines.append(NO_MATHJAX)
     return lines
