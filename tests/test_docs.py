@@ -31,7 +31,8 @@ FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-
 
 
 def _flat_modules() -> list[str]:
-    return sorted(p.stem for p in (REPO / "flexsym").glob("*.py") if p.stem != "__init__")
+    return sorted(p.stem for p in (REPO / "flexsym").glob("*.py")
+                  if p.stem not in ("__init__", "__main__"))
 
 
 def test_every_module_has_an_api_page():

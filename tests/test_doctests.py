@@ -22,7 +22,8 @@ import flexsym
 FLAGS = doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE
 
 # importing these runs a program: they have no doctests to find
-NOT_IMPORTABLE = {"flexsym.cli.__main__": "`python -m flexsym.cli` entry point (calls sys.exit)"}
+NOT_IMPORTABLE = {"flexsym.cli.__main__": "`python -m flexsym.cli` entry point (calls sys.exit)",
+                  "flexsym.__main__": "`python -m flexsym` entry point (calls sys.exit)"}
 
 # modules whose doctests fail today (each reason names the failure); xfail_strict is on,
 # so a module that is fixed fails here until its entry is removed

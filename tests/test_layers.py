@@ -23,7 +23,7 @@ LAYERS = (
     ("thesis", {"thesis"}),
     ("claims", {"claims"}),
     ("report", {"report"}),
-    ("cli", {"cli"}),
+    ("cli", {"cli", "__main__"}),  # flexsym/__main__.py: ``python -m flexsym``
 )
 
 
