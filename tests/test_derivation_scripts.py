@@ -18,6 +18,9 @@ def _load(path: Path):
     return mod
 
 
+# slow step: each script re-derives what the claims derive (about a minute in all); the full
+# reproduction (tests/test_claims.py::test_full_reproduce, slow) builds every one of them too
+@pytest.mark.slow
 @pytest.mark.parametrize("script", SCRIPTS, ids=[s.stem for s in SCRIPTS])
 def test_derivation_script(script, tmp_path, capsys):
     mod = _load(script)
