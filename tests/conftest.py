@@ -1,4 +1,4 @@
-"""Shared test configuration: Hypothesis profiles, precision reset."""
+"""Shared test configuration: Hypothesis profiles, precision reset, the Chapter II report."""
 from __future__ import annotations
 
 import os
@@ -25,3 +25,17 @@ def _restore_precision():
     yield
     mpmath.mp.dps = 15
     flint.ctx.prec = old
+
+
+@pytest.fixture(scope="session")
+def ch2_report(tmp_path_factory):
+    """``flexsym reproduce --only CH2`` run once per session: (exit code, output directory).
+
+    tests/test_claims.py and tests/test_report_html.py read the same report (nothing
+    writes into it), so the Chapter II claims are computed once, not once per file.
+    """
+    from flexsym.cli import main
+
+    out = tmp_path_factory.mktemp("ch2_report")
+    rc = main(["reproduce", "--only", "CH2", "--out", str(out), "--quiet"])
+    return rc, out

@@ -38,9 +38,11 @@ def _reproduce(out, *extra):
 
 
 @pytest.fixture(scope="module")
-def report(tmp_path_factory):
-    """Chapter II only in the default run; the whole ledger in the slow test below."""
-    return _reproduce(tmp_path_factory.mktemp("report"), "--only", "CH2")
+def report(ch2_report):
+    """Chapter II only in the default run (shared with test_report_html, see conftest.py);
+    the whole ledger in the slow test below."""
+    rc, out = ch2_report
+    return rc, out, json.loads((out / "claims.json").read_text(encoding="utf-8"))
 
 
 @pytest.mark.slow

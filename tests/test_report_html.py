@@ -13,7 +13,6 @@ from pathlib import Path
 import pytest
 
 from flexsym import thesis
-from flexsym.cli import main
 from flexsym.report import artifacts
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
@@ -22,9 +21,10 @@ FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-
 
 
 @pytest.fixture(scope="module")
-def report(tmp_path_factory):
-    out = tmp_path_factory.mktemp("html")
-    assert main(["reproduce", "--only", "CH2", "--out", str(out), "--quiet"]) == 0
+def report(ch2_report):
+    """The Chapter II report of the session (computed once, see conftest.py)."""
+    rc, out = ch2_report
+    assert rc == 0
     return out
 
 
