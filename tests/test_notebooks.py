@@ -63,6 +63,9 @@ def test_notebooks_exist():
     assert NOTEBOOKS, f"no notebooks found in {NOTEBOOK_DIR}"
 
 
+# slow step: the full reproduction (tests/test_claims.py::test_full_reproduce, slow) executes
+# every notebook too, and fails on any cell error
+@pytest.mark.slow
 @pytest.mark.notebook
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.name for p in NOTEBOOKS])
 def test_notebook_executes(path: Path, python3_kernel: str):
