@@ -1017,7 +1017,9 @@ def _beam_problem(model, kinds) -> PlacementProblem:
 
     return PlacementProblem(A=A, B=B, kinds=kinds, bounds=((0.0, beam.length),) * len(kinds),
                             column=column, column_ball=column_ball,
-                            zero_ends=((),) * len(kinds),
+                            # v'(0) = Σ φ_i'(0) q_i = 0: the assumed modes are clamped at 0
+                            zero_ends=tuple(((0.0, 1),) if k == "slope" else ()
+                                            for k in kinds),
                             rebuild=lambda nn: _beam_problem(BeamModel(beam, nn), kinds),
                             n_modes=n, name=beam.name, unit=beam.unit)
 
@@ -1207,10 +1209,27 @@ class _BoxBounds:
                 self.qq.append((q.conjugate().transpose() * q)[0, 0].real)
 
     def col(self, k, lo, hi, d):
+        """c_k^(d) on [lo, hi]: the direct enclosure intersected with the mean-value form
+        c^(d)(m) + c^(d+1)([lo, hi])·[lo − m, hi − m] (second order in the width)."""
+        import flint
+
         key = (self.p.kinds[k], lo, hi, d)   # the column depends on the kind only
         if key not in self.cache:
             kk = self.p.kinds.index(self.p.kinds[k])
-            self.cache[key] = self.p.column_ball(kk, lo, hi, d, self.prec)
+            direct = self.p.column_ball(kk, lo, hi, d, self.prec)
+            if hi > lo:
+                try:
+                    slope = self.col(k, lo, hi, d + 1)
+                except ValueError:      # derivative order above what is available
+                    slope = None
+                if slope is not None:
+                    m = 0.5 * (lo + hi)
+                    mid = self.col(k, m, m, d)
+                    with flint.ctx.workprec(self.prec):
+                        h = _interval(lo - m, hi - m)
+                        direct = [a.intersection(c + s_ * h) if a.overlaps(c + s_ * h) else a
+                                  for a, c, s_ in zip(direct, mid, slope)]
+            self.cache[key] = direct
         return self.cache[key]
 
     def _columns(self, box, force: bool = False):
@@ -1272,11 +1291,21 @@ class _BoxBounds:
         n, m = len(cols[0]), len(cols)
         Ct = flint.acb_mat(n, m, [cols[k][r] for r in range(n) for k in range(m)])
         G = self.psi[i] * Ct
-        GH = G.conjugate().transpose()
+        # precondition by a point matrix T = R⁻¹ of the QR of G's midpoint: the same range,
+        # nearly orthonormal columns, so the interval Gram matrix stays invertible
+        T = None
+        Gm = np.array([[complex(G[r, k].mid()) for k in range(m)] for r in range(n)])
+        if np.isfinite(Gm).all():
+            R = np.linalg.qr(Gm, mode="r")
+            if np.abs(np.diag(R)).min() > 1e-12 * max(np.abs(R).max(), 1e-300):
+                Ti = np.linalg.inv(R)
+                T = flint.acb_mat(m, m, [complex(v) for v in Ti.ravel()])
+        Gt = G if T is None else G * T
+        GH = Gt.conjugate().transpose()
         b = GH * self.q[i]
-        y = (GH * G).solve(b)
-        Ji = self.qq[i] - (b.conjugate().transpose() * y)[0, 0].real
-        return Ji, G, y
+        yt = (GH * Gt).solve(b)
+        Ji = self.qq[i] - (b.conjugate().transpose() * yt)[0, 0].real
+        return Ji, G, (yt if T is None else T * yt)
 
     def _support_bound(self, i, cols):
         """J_i ≥ dist(q_i, Ψ_i W)², W spanned by the unit vectors of the entries that are

@@ -90,6 +90,19 @@ def test_vanishing_output_at_a_clamped_end():
     _check_against_grid(p, lams, Q, r, [(x,) for x in np.linspace(1e-3, 1.0, 41)])
 
 
+@pytest.mark.slow
+def test_three_sensors_bounds_hold_before_convergence():
+    """Three sensors (position, slope, rate): with a small budget the search need not
+    converge, but what it reports must hold — the lower bound below J* on a grid, the upper
+    bound attained at S_best — and it says whether it converged."""
+    p = placement_problem(BeamModel(Beam(1.0, 1.0, 1.0), 1), ["position", "slope", "rate"])
+    Q = _targets(p, [0.2, 0.5, 0.9], LAMS)
+    r = certified_placement(p, LAMS, Q, tol=1e-6, max_boxes=200)
+    assert r.boxes <= 200 and r.converged == (r.gap <= 1e-6)
+    xs = np.linspace(0.125, 1.0, 5)   # (the slope output vanishes at the clamped x = 0)
+    _check_against_grid(p, LAMS, Q, r, list(itertools.product(xs, xs, xs)))
+
+
 def test_gradient_of_a_structure_problem_by_differences():
     p = placement_problem(preset("free-free"), ["slope", "velocity"], modes=1)
     lams = [-1.0, -2.0, -3.0, -0.5 + 1.0j, -0.5 - 1.0j, -4.0]
