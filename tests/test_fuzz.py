@@ -160,6 +160,11 @@ OVER = {
     "placement-grid": ["placement", "--grid", "400", "--eigenvalues=-1,-2,-3,-4"],
     "placement-sensors": ["placement", "--sensors", "rate,rate,rate,rate",
                           "--eigenvalues=-1,-2,-3,-4"],
+    "minimax-starts": ["minimax", "--example", "3.2", "--tau1", "1", "--tau2", "1",
+                       "--starts", "1001"],
+    "minimax-tau": ["minimax", "--example", "3.2", "--tau1", "1e4", "--tau2", "1"],
+    "minimax-degree": ["minimax", "--num", "1", "--den", " ".join(["1"] * 22), "--tau1", "1",
+                       "--tau2", "1"],
 }
 
 

@@ -117,3 +117,54 @@ def test_parametrized_rejects_unknown_equation_mode():
     with pytest.raises(ValueError, match="equations must be"):
         minimax_parametrized([0.0121, 0.0121 * 6.67], [1, 0, 17.24, 0, 0], w, [1.0] * 8,
                              equations="pointz")
+
+
+def _cli_json(argv):
+    import contextlib
+    import io
+
+    from flexsym.cli import main
+
+    buf = io.StringIO()
+    with contextlib.redirect_stdout(buf):
+        assert main(argv) == 0
+    return json.loads(buf.getvalue())
+
+
+def test_cli_example_3_2_reproduces_table_3_1():
+    """`--example 3.2`: the double integrator with Example 3.2's weights; the printed stable
+    solution n₁ = 2.34, m₁ = 2.18, m₂ = .98 (Table 3.1, rounded to 2 decimals)."""
+    from flexsym.thesis.printed import TABLE_3_1
+
+    d = _cli_json("minimax --example 3.2 --tau1 1 --tau2 1 --format json --quiet".split())
+    assert {"lambda", "controller", "closed_loop_poles", "equalizer_max_deviation", "stable",
+            "lower_bound"} <= set(d)
+    assert d["stable"] and d["equalizer_max_deviation"] < 1e-9
+    p = TABLE_3_1["param"]
+    n1 = d["controller"]["den"][1]
+    m1, m2 = d["controller"]["num"]
+    for got, printed in ((n1, p["n1"]), (m1, p["m1"]), (m2, p["m2"])):
+        assert abs(got - float(printed)) <= 0.005, (got, printed)   # half a unit of the last digit
+    assert d["lower_bound"] <= d["lambda"]
+    # λ is the H∞ norm of [VS; WT]: recomputed from the printed controller on a grid
+    w = double_integrator_weights(1.0, 1.0)
+    s = 1j * np.geomspace(1e-3, 1e3, 2001)
+    C = np.polyval(d["controller"]["num"], s) / np.polyval(d["controller"]["den"], s)
+    S = 1 / (1 + C / s**2)
+    Z = np.abs(w.V(s) * S) ** 2 + np.abs(w.W(s) * (1 - S)) ** 2
+    assert abs(np.sqrt(Z.max()) / d["lambda"] - 1) < 1e-8
+
+
+def test_cli_user_weights_and_issue_14_plants():
+    """Issue 14: the (3.26) weights on plants outside assumptions a)–d) used to fail
+    ('common root', 'assumption a)'); user weights V, W give S&P's Example 2.11."""
+    for num, den in (("1", "1 1 0"), ("-1 1", "1 1 1"), ("-1 1", "1 2 2 1")):
+        d = _cli_json(["minimax", "--num", num, "--den", den, "--tau1", "1", "--tau2", "0.5",
+                       "--format", "json", "--quiet"])
+        assert d["stable"] and d["equalizer_max_deviation"] < 1e-6 and d["lower_bound"] <= d["lambda"]
+    den = " ".join(repr(float(c)) for c in np.polymul([10, 1], np.polymul([0.05, 1], [0.05, 1])))
+    d = _cli_json(["minimax", "--num", "200", "--den", den, "--V-num", repr(1 / 1.5) + " 10",
+                   "--V-den", "1 1e-3", "--W-num", "1", "--W-on", "KS", "--format", "json",
+                   "--quiet"])
+    assert d["stable"] and d["on"] == "KS"
+    assert abs(d["lambda"] - 1.3659) < 1e-4      # S&P's γ ≈ 1.37; the table test checks 1e-6

@@ -179,6 +179,13 @@ BAD = [
     (["placement", "--example", "4.2", "--eigenvalues=-1", "--sensors", "rate"], "--example"),
     (["placement", "--eigenvalues", "-1,-1.5"], "--eigenvalues"),
     (["reproduce", "--only", "CH2", "--claim", "ch3.K1_bound"], "--only"),
+    (["minimax", "--example", "3.3", "--tau1", "inf", "--tau2", "0.1"], "--tau1"),
+    (["minimax", "--example", "3.3", "--tau1", "1e300", "--tau2", "0.1"], "--tau1"),
+    (["minimax", "--example", "3.3", "--tau1", "0.5", "--tau2", "1e300"], "--tau2"),
+    (["minimax", "--example", "3.3", "--tau1", "0.5", "--tau2", "0.1", "--seed", "-1"], "--seed"),
+    (["minimax", "--example", "3.3", "--tau1", "0.5", "--tau2", "0.1", "--starts", "0"], "--starts"),
+    (["minimax", "--example", "3.3", "--tau1", "0.5", "--tau2", "0.1", "--starts", "-1"],
+     "--starts"),
 ]
 
 
