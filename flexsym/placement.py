@@ -483,7 +483,11 @@ def gain_from_eigenstructure(F: np.ndarray, U: np.ndarray, *, tol: float = 1e-8)
     """
     F = np.asarray(F, dtype=complex)
     U = np.asarray(U, dtype=complex)
-    Lt = -np.linalg.solve(F.T, U.T).T  # −U F^{-1}
+    try:
+        Lt = -np.linalg.solve(F.T, U.T).T  # −U F^{-1}
+    except np.linalg.LinAlgError:
+        raise ValueError("the eigenvector matrix F is singular: these sensors cannot assign the "
+                         "eigenvalues (a mode they do not observe?)") from None
     scale = max(np.abs(Lt).max(), 1e-300)
     if np.abs(Lt.imag).max() > tol * scale:
         raise ValueError("gain (4.13) is not real: conjugate eigenvalues need conjugate targets")

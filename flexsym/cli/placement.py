@@ -19,6 +19,8 @@ from ._common import progress_printer
 MAX_SENSORS = 3
 MAX_ROM_MODES = 10
 MAX_EVAL_MODES = 100
+MAX_BOXES = 200_000
+"""Largest --max-boxes of the certified search."""
 MAX_EVALUATIONS = 100_000
 """Largest number of J evaluations of the grid search (grid ** sensors)."""
 
@@ -167,6 +169,9 @@ def _cmd_placement(args: argparse.Namespace) -> int:
     if rom_modes < 1 or eval_modes < rom_modes:
         raise ValueError("need 1 <= --modes <= --eval-modes")
     grid = _validate.integer(args.grid, "--grid", 2)
+    max_boxes = _validate.integer(args.max_boxes, "--max-boxes", 1, MAX_BOXES)
+    if not (args.tol > 0 and np.isfinite(args.tol)):
+        raise ValueError(f"--tol must be a positive number, got {args.tol}")
     if grid ** len(sensors) > MAX_EVALUATIONS:
         top = int(MAX_EVALUATIONS ** (1 / len(sensors)))
         raise ValueError(f"--grid {grid} with {len(sensors)} sensors is {grid ** len(sensors):,} "
@@ -204,7 +209,7 @@ def _cmd_placement(args: argparse.Namespace) -> int:
     cert = None
     if args.certify:
         show = None if args.quiet else progress_printer(unit="box")
-        cert = certified_placement(problem, obs, res.Q, tol=args.tol,
+        cert = certified_placement(problem, obs, res.Q, tol=args.tol, max_boxes=max_boxes,
                                    progress=None if show is None else
                                    (lambda k, t: show(k, t, "interval branch-and-bound")))
         S_star = cert.S_best
@@ -302,6 +307,10 @@ def register(subparsers) -> None:
                    help="certify the optimum by interval branch-and-bound (a proved lower bound "
                         "on J*, the box holding every minimiser); the closed loop is then "
                         "checked at the certified optimum")
+    q.add_argument("--max-boxes", type=int, default=20000,
+                   help=f"--certify: boxes bounded at most (default 20000, about a minute for "
+                        f"two sensors; at most {MAX_BOXES:,}); the bounds reached are reported "
+                        "with converged = false")
     q.add_argument("--tol", type=float, default=1e-6,
                    help="--certify: stop when upper - lower bound <= TOL (default 1e-6)")
     q.add_argument("--start", help="initial positions S0 (step 1), comma-separated")
