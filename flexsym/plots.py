@@ -73,7 +73,9 @@ def loci_plot(loci, plane: str = "s"):
     """Zero loci coloured by sensor position, in the s-plane or the λ-plane."""
     plt = _plt()
     fig, ax = plt.subplots(figsize=(6.4, 5.0))
-    xs = np.repeat(loci.x[:, None], loci.n, axis=1).ravel()
+    # one column per tracked branch: n for the beam, fewer for a family whose numerator has
+    # lower degree (a cantilever's modal sum has n − 1 finite zeros)
+    xs = np.repeat(loci.x[:, None], loci.lam.shape[1], axis=1).ravel()
     lam = loci.lam.ravel()
     if plane == "s":
         r = np.sqrt(lam.astype(complex))

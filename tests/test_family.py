@@ -349,3 +349,22 @@ def test_modal_family_validates_its_data():
     bad = ModalFamily([1.0, 4.0], b, "displacement", lambda x: np.zeros(3), length=1.0)
     with pytest.raises(ValueError, match="shape"):
         bad.zeros(0.5)
+
+
+def test_loci_plot_of_a_family_with_fewer_zeros_than_modes():
+    """A cantilever's modal sum has n − 1 finite zeros: the plot takes the branch count from
+    the loci (it assumed n columns and raised a matplotlib size mismatch)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from flexsym.family import structure_family
+    from flexsym.loci import track_loci
+    from flexsym.plots import loci_plot
+    from flexsym.structure import preset
+
+    loci = track_loci(structure_family(preset("cantilever-tip-mass"), 3), points=41, max_depth=2,
+                      events=False)
+    assert loci.lam.shape[1] < loci.n
+    fig = loci_plot(loci)
+    (sc,) = fig.axes[0].collections
+    assert len(sc.get_offsets()) == 4 * loci.lam.size
