@@ -155,6 +155,7 @@ def test_cli_example_3_2_reproduces_table_3_1():
     assert abs(np.sqrt(Z.max()) / d["lambda"] - 1) < 1e-8
 
 
+@pytest.mark.slow
 def test_cli_user_weights_and_issue_14_plants():
     """Issue 14: the (3.26) weights on plants outside assumptions a)–d) used to fail
     ('common root', 'assumption a)'); user weights V, W give S&P's Example 2.11."""
