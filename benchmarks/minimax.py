@@ -1,27 +1,43 @@
-"""Benchmark: Kwakernaak minimax design (§3.2 of [Thesis]) against python-control's mixsyn.
+"""Benchmark: the polynomial mixed-sensitivity solver against python-control's mixsyn, on the table.
 
-Example 3.3 of the dissertation (collocated beam, P_4, weights (3.26) with τ = (0.5, 0.1)):
-times one parametrization-search design (`flexsym.minimax.minimax_design`, seeded starts)
-and one slycot H∞ design of the ε-shifted problem (`flexsym.hinf.mixsyn_design`,
-which needs ε > 0 because state-space H∞ cannot handle the jω-axis poles), in the same run,
-and prints time ratios and each result's achieved cost sup(|VS|² + |WT|²)^{1/2} against the
-certified equalizer level λ.  No timing is asserted anywhere.
+For every case of the test table of issue 14 (``tests/test_minimax_table.py``: S&P Example 2.11,
+the DC servo, Kwakernaak's double integrator, non-minimum-phase, unstable, lightly damped plants
+and the dissertation's Examples 3.2 and 3.3), in the same run:
 
-Run:  python benchmarks/minimax.py [--repeat 3] [--starts 40]
+* ``flexsym.minimax.mixed_sensitivity`` — the certified stable equalizer from the automatic
+  starts (time, λ, the starts tried);
+* one slycot H∞ design ``flexsym.hinf.mixsyn_design`` of the problem itself, or, where SB10AD
+  cannot take it (imaginary-axis poles or zeros), of the ε-shifted problem at the smallest ε that
+  ``mixsyn_limit`` used; and ``mixsyn_limit`` (all its shifts and the extrapolation to ε → 0).
+
+It prints the time ratios (mixsyn / minimax) and each method's attained cost
+sup_ω (|VS|² + |WT|²)^{1/2} (for mixsyn: evaluated on a dense grid from its own controller)
+relative to the certified λ (for a shifted case that is the cost on the shifted problem, whose
+optimum differs from λ by O(ε)), and γ₀/λ − 1 for the extrapolated γ.  No timing is asserted
+anywhere.
+
+Run:  python benchmarks/minimax.py [--repeat 1] [--only NAME]
 """
 from __future__ import annotations
 
 import argparse
+import importlib.util
+import pathlib
 import statistics
 import time
 
-import numpy as np
-
 from flexsym.errors import HinfError
-from flexsym.hinf import HAVE_SLYCOT, mixsyn_design
-from flexsym.minimax import flexible_weights, minimax_design
-from flexsym.model import BeamModel
-from flexsym.thesis import beam_3ft
+from flexsym.hinf import HAVE_SLYCOT, mixsyn_design, mixsyn_limit
+from flexsym.minimax import mixed_sensitivity
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+
+
+def _table():
+    spec = importlib.util.spec_from_file_location("_table", ROOT / "tests" / "test_minimax_table.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return [(c.values[0], c.values[1], mod.NO_CROSS_CHECK.get(c.values[0])) for c in mod.CASES]
 
 
 def _timed(fn, repeat):
@@ -35,35 +51,38 @@ def _timed(fn, repeat):
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--repeat", type=int, default=3)
-    p.add_argument("--starts", type=int, default=40)
+    p.add_argument("--repeat", type=int, default=1)
+    p.add_argument("--only", help="run one case of the table")
     args = p.parse_args(argv)
-    P = BeamModel(beam_3ft(), 1).transfer_function(0.0)
-    num, den = np.array(P.num[0][0], float), np.array(P.den[0][0], float)
-    w = flexible_weights(num, den, 0.5, 0.1)
-    t_kw, res = _timed(lambda: minimax_design(num, den, w, starts=args.starts, seed=0), args.repeat)
-    rows = [("minimax (parametrization)", t_kw, res.lam, res.lam, "stable" if res.stable else "UNSTABLE")]
-    if HAVE_SLYCOT:
-        for eps in (1e-2, 1e-3):
-            try:
-                t_h, h = _timed(lambda: mixsyn_design(num, den, w, eps), args.repeat)
-                rows.append((f"mixsyn, ε = {eps:g}", t_h, h.gamma, h.achieved,
-                             ("stable" if h.stable else "UNSTABLE") + ("" if h.consistent else ", γ not attained")))
-            except HinfError as exc:
-                rows.append((f"mixsyn, ε = {eps:g}", float("nan"), float("nan"), float("nan"),
-                             f"failed: {exc}"))
+    if not HAVE_SLYCOT:
+        print("slycot is not installed: nothing to compare with")
+        return 1
+    print(f"{'case':<16} {'λ (certified)':>14} {'t_mm [s]':>9} {'starts':>6} "
+          f"{'t_mixsyn':>9} {'ratio':>6} {'att/λ−1':>9} {'t_limit':>8} {'ratio':>6} "
+          f"{'γ₀/λ−1':>9}  note")
+    for name, build, skip in _table():
+        if args.only and name != args.only:
+            continue
+        num, den, w, on = build()
+        t_mm, r = _timed(lambda: mixed_sensitivity(num, den, w, on=on, seed=0), args.repeat)
+        note = "" if r.stable and r.converged else "minimax NOT certified"
         try:
-            mixsyn_design(num, den, w, 0.0)
-            rows.append(("mixsyn, ε = 0", float("nan"), float("nan"), float("nan"), "unexpectedly ran"))
-        except (HinfError, ValueError) as exc:
-            rows.append(("mixsyn, ε = 0", float("nan"), float("nan"), float("nan"),
-                         f"fails as expected: {str(exc)[:60]}"))
-    print(f"Example 3.3, τ = (0.5, 0.1); certified equalizer λ = {res.lam:.9g}; median of "
-          f"{args.repeat} runs")
-    print(f"{'method':<28} {'time [s]':>9} {'ratio':>7} {'γ or λ':>12} {'attained':>12}  note")
-    for name, t, g, att, note in rows:
-        ratio = t / t_kw if np.isfinite(t) else float("nan")
-        print(f"{name:<28} {t:9.3f} {ratio:7.2f} {g:12.6g} {att:12.6g}  {note}")
+            if skip:
+                raise HinfError(skip)
+            t_lim, lim = _timed(lambda: mixsyn_limit(num, den, w, on=on), args.repeat)
+            eps = min(h.eps for h in lim.designs)
+            t_h, h = _timed(lambda: mixsyn_design(num, den, w, eps, on=on,
+                                                  realization=lim.designs[-1].realization),
+                            args.repeat)
+            att = h.achieved / r.lam - 1
+            g0 = lim.gamma / r.lam - 1
+            if lim.extrapolated:
+                note += f" mixsyn at ε = {eps:.3g} (axis roots), γ₀ extrapolated"
+        except HinfError as exc:
+            t_h = t_lim = att = g0 = float("nan")
+            note += f" mixsyn failed: {str(exc)[:50]}"
+        print(f"{name:<16} {r.lam:14.10g} {t_mm:9.3f} {r.starts_tried:6d} {t_h:9.3f} "
+              f"{t_h / t_mm:6.2f} {att:9.2e} {t_lim:8.3f} {t_lim / t_mm:6.2f} {g0:9.2e} {note}")
     return 0
 
 
