@@ -188,3 +188,19 @@ def test_grouped_claims_form_one_task_in_first_position():
     assert reg._tasks(claims) == [["a"], ["b", "d"], ["c"], ["e"]]
     groups = [t for t in reg._tasks(list(reg.load_all().values())) if len(t) > 1]
     assert ["ch3.eq3.8", "ch3.eq3.13", "ch3.eq3.15", "ch3.an_coefficients"] in groups
+
+
+def test_jobs_share_the_pool_and_come_back_in_order():
+    """Derivations and notebooks run as Jobs in the claims' pool: their values in the given
+    order whatever the schedule (costliest first), a crash reported as a line, not raised."""
+    import operator
+
+    jobs = [reg.Job("a", operator.add, (1, 2), cost=1.0),
+            reg.Job("b", operator.truediv, (1, 0), cost=5.0),
+            reg.Job("c", str.upper, ("x",))]
+    for n in (1, 2):
+        results, values = reg.run_all([], jobs, jobs=n)
+        assert results == []
+        assert values[0] == 3 and values[2] == "X"
+        assert values[1].startswith("b: ERROR ZeroDivisionError"), values[1]
+    assert reg._schedule(jobs, [j.cost for j in jobs]) == [1, 0, 2]
