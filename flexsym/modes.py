@@ -491,11 +491,13 @@ def kL_float(n: int) -> np.ndarray:
     return np.array([float(_kL_cached(i, 20)[0]) for i in range(1, n + 1)])
 
 
+@functools.lru_cache(maxsize=4096)
 def _kL_parts(i: int) -> tuple[float, float, float, float]:
     """(hi, lo, sin ε·s-free pieces) for the float64 mode shape.
 
     Returns u_hi, u_lo (u = kL as a double-double), cos u and sin u, the last
-    two from ε alone: cos u = −s sin ε, sin u = s cos ε.
+    two from ε alone: cos u = −s sin ε, sin u = s cos ε.  Cached: a pure function of i
+    (its own 40-digit context), called once per mode and position by the sweeps.
     """
     u, eps, s = _kL_cached(i, 35)
     hi = float(u)
