@@ -6,7 +6,7 @@ import json
 
 import numpy as np
 import pytest
-from hypothesis import assume, given, reject, settings
+from hypothesis import assume, example, given, reject, settings
 from hypothesis import strategies as st
 
 from flexsym.errors import AssumptionError
@@ -56,6 +56,11 @@ def test_assumptions_reported():
 @pytest.mark.slow
 @settings(max_examples=8, deadline=None)
 @given(st.floats(1.0, 6.0), st.floats(0.3, 0.9), st.floats(0.3, 1.0), st.floats(0.05, 0.3))
+# λ₀ from the expanded η/γ came out 1.8e-8 above |V(jz)| = λ of the certified equalizer
+@example(1.0, 0.375, 1.0, 0.125)
+# γ's roots within 1e-7 of the axis near the plant zero j0.375 (γ itself does not vanish there)
+# were taken for an axis root: 'assumption c)' refused a solvable problem
+@example(1.0, 0.375, 0.375, 0.0625)
 def test_random_flexible_plants_stabilise_and_equalise(wp, ratio, tau1, tau2):
     """Plants k(s²+z²)/(s²(s²+p²)) with z < p: the design is a certified stable equalizer."""
     z2 = (ratio * wp) ** 2
