@@ -420,6 +420,18 @@ def _contains(outer, inner) -> bool | None:
     return None if lo is None or hi is None else True
 
 
+def _ranking_verdict(ok: bool | None, vacuous: bool) -> Verdict:
+    """A ranking that holds only because the designs it is compared with are stable nowhere
+    is reproduced with deviation, not verified: the text compares designs that are stable at
+    the nominal f = 1 and lose stability under the tested drop, which the reconstruction does
+    not reproduce (the reason says so)."""
+    if ok is None:
+        return Verdict.NOT_CHECKABLE
+    if ok and vacuous:
+        return Verdict.DEVIATION
+    return verdict(ok)
+
+
 def _ranking(better, others) -> tuple[bool | None, list[str]]:
     rows, verdicts = [], []
     for b in better:
@@ -473,7 +485,7 @@ def check_table33_ranking(ctx):
              + ": it would not survive Table 3.3's 30 % drop — the robustness comes from the "
              "choice of τ, not from the minimax approach alone")
     vacuous = ss is None
-    return Outcome(Verdict.NOT_CHECKABLE if ok is None else verdict(ok), _NOT_PRINTED, text,
+    return Outcome(_ranking_verdict(ok, vacuous), _NOT_PRINTED, text,
                    "interval containment decided on the certified enclosures of the endpoints; "
                    "the state-space design is the reconstruction of ch3.table3.3.statespace.fit"
                    + ("; the containment holds vacuously: the reconstructed state-space design "
@@ -530,7 +542,7 @@ def check_table42_ranking(ctx):
     ok, rows = _ranking(("4.2-optimal",), ("4.2-siso", "4.2-arbitrary"))
     vacuous = all(stable_interval_around(frequency_intervals(k)) is None
                   for k in ("4.2-siso", "4.2-arbitrary"))
-    return Outcome(Verdict.NOT_CHECKABLE if ok is None else verdict(ok), _NOT_PRINTED,
+    return Outcome(_ranking_verdict(ok, vacuous), _NOT_PRINTED,
                    "; ".join(rows) + "; " + "; ".join(
                        f"{design(k).label}: {_summary(frequency_intervals(k))}" for k in _T42),
                    "interval containment decided on the certified enclosures of the endpoints"
