@@ -1,7 +1,9 @@
 """``flexsym minimax``: Kwakernaak's minimax / mixed-sensitivity design (§3.2 of [Thesis]_).
 
-The plant is one of the thesis's examples (``--example``) or any proper plant
-(``--num``/``--den``); the weights are the thesis's (3.26) (``--tau1``/``--tau2``;
+The plant is one of the thesis's examples (``--example``), any proper plant
+(``--num``/``--den``) or the n-mode modal transfer function of a structure
+(``--structure`` preset or TOML file, ``--modes n``) from its actuator to the
+displacement at ``--x``; the weights are the thesis's (3.26) (``--tau1``/``--tau2``;
 Example 3.2's for ``--example 3.2``) or any rational V and W (``--V-num`` …).
 The work is done by :func:`flexsym.minimax.minimax_design` (the thesis's weights)
 and :func:`flexsym.minimax.mixed_sensitivity` (user weights).
@@ -17,6 +19,8 @@ import numpy as np
 
 from ..thesis import beam_3ft
 from ..thesis.printed import P4_EXAMPLE_3_4
+from ._common import CliError
+from .structure import THESIS_PRESET, structure_from_arg, structure_option
 
 __all__ = ["register"]
 
@@ -34,6 +38,9 @@ MAX_COEFF = 1e12
 """Largest magnitude of a coefficient given on the command line."""
 MAX_STARTS = 1000
 """Largest number of random starts of the search."""
+MAX_MODES = (MAX_DEGREE - 2) // 2
+"""Largest ``--modes`` of a structure: its plant's denominator, of degree 2·modes + 2 with the
+rigid-body modes (which share s²), stays within :data:`MAX_DEGREE`."""
 
 
 def _floats(text: str, option: str) -> list[float]:
@@ -64,7 +71,71 @@ def _tau(value, option: str) -> float:
     return float(value)
 
 
+def _structure_plant(args):
+    """(num, den, description) of ``--structure`` with ``--x`` and ``--modes``.
+
+    ``thesis-3ft`` is the dissertation's beam model itself,
+    ``BeamModel(beam_3ft(), n).transfer_function(x)`` (the evaluation model of
+    ``--example 3.3`` at n modes); any other structure is the modal model of its first n
+    certified natural modes and its rigid-body modes (:func:`flexsym.leadlag.structure_model`,
+    the structure's own actuator), whose float64 coefficients are formed in ball arithmetic
+    and validated against the modal sum (:meth:`flexsym.modal.ModalModel.transfer_function`).
+    """
+    from ..errors import AssumptionError
+
+    if args.example is not None or args.num is not None or args.den is not None:
+        raise CliError("give one plant: --structure, --example or --num/--den, not several")
+    if args.x is None:
+        raise CliError("--structure needs --x (the sensor position, in the structure's unit)")
+    n = 2 if args.modes is None else args.modes
+    if not 1 <= n <= MAX_MODES:
+        raise CliError(f"--modes must lie in [1, {MAX_MODES}], got {n}")
+    x = args.x
+    if not math.isfinite(x):
+        raise CliError(f"--x must be finite, got {x}")
+    try:
+        if args.structure == THESIS_PRESET:
+            from ..model import BeamModel
+
+            beam = beam_3ft()
+            if not 0 <= x <= beam.length:
+                raise CliError(f"--x must lie in [0, {beam.length:g}] {beam.unit} "
+                               f"({beam.name}), got {x:g}")
+            tf = BeamModel(beam, n).transfer_function(x)
+            what = {"structure": THESIS_PRESET, "name": beam.name, "unit": beam.unit,
+                    "length": beam.length, "x": x, "modes": n, "actuator": "base force",
+                    "model": "the dissertation's assumed-modes model (flexsym.model.BeamModel)"}
+        else:
+            from ..leadlag import structure_model
+
+            st = structure_from_arg(args.structure)
+            if not 0 <= x <= st.length:
+                raise CliError(f"--x must lie in [0, {st.length:g}] {st.unit} ({st.name}), "
+                               f"got {x:g}")
+            G = structure_model(st, n, [("displacement", x)])
+            tf = G.transfer_function()
+            what = {"structure": args.structure, "name": st.name, "unit": st.unit,
+                    "length": st.length, "x": x, "modes": n, "actuator": G.actuator.kind,
+                    "actuator_x": float(G.actuator.x), "rigid_body_modes": G.rigid_body_modes,
+                    "model": "natural modes (flexsym.leadlag.structure_model), coefficients in "
+                             "ball arithmetic, validated against the modal sum"}
+    except (AssumptionError, OverflowError, ValueError) as exc:
+        raise CliError(f"--structure {args.structure}: {' '.join(str(exc).split())}") from None
+    num = [float(c) for c in np.atleast_1d(tf.num[0][0])]
+    den = [float(c) for c in np.atleast_1d(tf.den[0][0])]
+    if not any(num):
+        raise CliError(f"--x {x:g}: the structure fixes the displacement there (the plant from "
+                       f"its {what['actuator']} is zero)")
+    while num[0] == 0.0:
+        num.pop(0)
+    if len(den) - 1 > MAX_DEGREE:  # pragma: no cover - MAX_MODES keeps the degree within
+        raise CliError(f"--modes {n}: plant degree {len(den) - 1} > {MAX_DEGREE}")
+    return num, den, what
+
+
 def _plant(args):
+    if args.x is not None or args.modes is not None:
+        raise CliError("--x and --modes need --structure")
     if args.example is not None:
         if args.num is not None or args.den is not None:
             raise ValueError("give either --example or --num/--den, not both")
@@ -111,7 +182,11 @@ def _run(args: argparse.Namespace) -> int:
         raise ValueError(f"--starts must be in [1, {MAX_STARTS}], got {args.starts}")
     if args.seed < 0 or args.seed > 2**32 - 1:
         raise ValueError(f"--seed must be in [0, 2**32 - 1], got {args.seed}")
-    num, den = _plant(args)
+    what = None
+    if args.structure is not None:
+        num, den, what = _structure_plant(args)
+    else:
+        num, den = _plant(args)
     w = _user_weights(args)     # with --example: the example's plant and the user's weights
     on = args.W_on
     if w is None:
@@ -137,10 +212,15 @@ def _run(args: argparse.Namespace) -> int:
            "equalizer_max_deviation": r.max_deviation, "identity_residual": r.identity_residual,
            "stable": r.stable, "on": r.on, "method": r.method, "starts_tried": r.starts_tried,
            "starts_converged": r.starts_converged, "notes": list(r.notes)}
+    if what is not None:
+        out["plant"] = {**what, "num": list(num), "den": list(den)}
     if args.format == "json":
         print(json.dumps(out, indent=2))
     else:
         lhs = "[VS; WT]" if r.on == "T" else "[VS; W_u CS]"
+        if what is not None:
+            print(f"plant: {what['name']}, {what['modes']} modes, {what['actuator']} to the "
+                  f"displacement at x = {what['x']:g} {what['unit']}")
         print(f"lambda = ||{lhs}||_inf = {r.lam:.6g}   lower bound {r.lower_bound:.6g}   "
               f"stable = {r.stable}   max |Z/λ²−1| = {r.max_deviation:.2e}")
         print("controller num:", " ".join(f"{c:.6g}" for c in r.rho))
@@ -160,11 +240,21 @@ def register(subparsers) -> None:
                     "all stabilising compensators C.  lambda is the H-infinity norm of [VS; WT] "
                     "(of [VS; W CS]); lower_bound is a bound no compensator can beat.  Weights: the "
                     "thesis's (3.26) from --tau1/--tau2 (Example 3.2's for --example 3.2), or any "
-                    "rational V and W from --V-num/--V-den/--W-num/--W-den (W may be improper).")
+                    "rational V and W from --V-num/--V-den/--W-num/--W-den (W may be improper).  "
+                    "Plant: --example, --num/--den, or --structure with --x and --modes (the "
+                    "n-mode modal transfer function from the structure's actuator to the "
+                    "displacement at x; thesis-3ft is the dissertation's beam model).  Example: "
+                    "flexsym minimax --structure cantilever-tip-mass --x 1 --modes 2 "
+                    "--tau1 0.5 --tau2 0.1")
     p.add_argument("--example", choices=sorted(_EXAMPLES),
                    help="; ".join(f"{k}: {v}" for k, v in _EXAMPLES.items()))
     p.add_argument("--num", help="plant numerator, descending powers, e.g. '0.0121 0 0.0807'")
     p.add_argument("--den", help="plant denominator, descending powers (proper plant)")
+    structure_option(p)
+    p.add_argument("--x", type=float,
+                   help="--structure: sensor position (displacement), in the structure's unit")
+    p.add_argument("--modes", type=int,
+                   help=f"--structure: flexible modes n (default 2, at most {MAX_MODES})")
     p.add_argument("--tau1", type=float, help="weights (3.26) / Example 3.2: tau1 > 0")
     p.add_argument("--tau2", type=float, help="weights (3.26) / Example 3.2: tau2 > 0")
     p.add_argument("--reading", choices=("power", "printed"), default="power",
