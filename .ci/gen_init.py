@@ -8,7 +8,8 @@ import pathlib
 import textwrap
 MODULES = ['errors', 'polynomials', 'hamilton', 'modes', 'model', 'numerator', 'exact', 'zeros',
            'loci', 'rootlocus', 'leadlag', 'minimax', 'hinf', 'spillover', 'placement', 'plots',
-           'structure', 'robust', 'modal', 'fem', 'eigenmodes', 'study', 'family']
+           'structure', 'robust', 'modal', 'fem', 'eigenmodes', 'study', 'family',
+           'exact_structure']
 import pkgutil, flexsym
 SUBMODULES = {x.name for x in pkgutil.iter_modules(flexsym.__path__)}
 lines = []

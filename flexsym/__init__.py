@@ -103,7 +103,8 @@ EXPORTS: dict[str, tuple[str, ...]] = {
         "pole_zero_plot", "loci_plot", "gain_sum_plot", "mode_shapes_plot", "convergence_plot",
         "root_locus_plot", "bode_plot", "step_plot", "equalizer_plot", "step_bode_plot",
         "pole_map_plot", "mixsyn_trend_plot", "landscape_plot", "fem_convergence_plot",
-        "spillover_sweep_plot",
+        "spillover_sweep_plot", "stability_intervals_plot", "frequency_loci_plot",
+        "study_histogram_plot", "study_map_plot",
     ),
     "structure": (
         "Segment", "End", "Structure", "END_KINDS", "PRESETS", "preset", "load_structure",
@@ -133,6 +134,11 @@ EXPORTS: dict[str, tuple[str, ...]] = {
     "family": (
         "PlantFamily", "CrossingPole", "BeamFamily", "ModalFamily", "as_family",
         "structure_family", "fem_family",
+    ),
+    "exact_structure": (
+        "ExactStructureDerivation", "derive_structure_transfer_function",
+        "StructureTransferFunction", "structure_transfer_function", "ExactStructureZero",
+        "exact_structure_zeros", "exact_structure_poles", "ZeroConvergence", "zero_convergence",
     ),
 }
 """Public names of each method module (``flexsym.<module>``), exported by the package."""

@@ -20,6 +20,7 @@ import pytest
 
 MODULES = [
     "flexsym.spillover",
+    "flexsym.exact_structure",
     "flexsym.polynomials",
     "flexsym.placement",
     "flexsym.minimax",
