@@ -174,3 +174,121 @@ def test_cli_user_weights_and_issue_14_plants():
                    "--quiet"])
     assert d["stable"] and d["on"] == "KS"
     assert abs(d["lambda"] - 1.3659) < 1e-4      # S&P's γ ≈ 1.37; the table test checks 1e-6
+
+
+# -- `minimax --structure` (issue 13 item 8) ----------------------------------------------------
+
+def _structure_plant(name, x, n):
+    """The plant built here from the library (not from the CLI): structure_model's validated
+    transfer function from the structure's actuator to the displacement at x."""
+    from flexsym.leadlag import structure_model
+    from flexsym.structure import preset
+
+    tf = structure_model(preset(name), n, [("displacement", x)]).transfer_function()
+    return [float(c) for c in tf.num[0][0]], [float(c) for c in tf.den[0][0]]
+
+
+def _check_design(d, num, den, w):
+    """The printed design against the plant and weights, recomputed independently: closed-loop
+    poles, the equalizer certificate (3.28) and λ = sup |[VS; WT]| on a grid."""
+    from flexsym.minimax import equalizer_certificate
+
+    rho, sigma = np.array(d["controller"]["num"]), np.array(d["controller"]["den"])
+    chi = np.polyadd(np.polymul(den, sigma), np.polymul(num, rho))
+    assert np.roots(chi).real.max() < 0                          # stabilising
+    dev, res = equalizer_certificate(num, den, w, sigma, rho, d["lambda"])
+    assert dev <= 1e-6 and res <= 1e-9                           # the certificate's thresholds
+    s = 1j * np.geomspace(1e-3, 1e3, 4001)
+    L = np.polyval(num, s) * np.polyval(rho, s) / (np.polyval(den, s) * np.polyval(sigma, s))
+    S = 1 / (1 + L)
+    Z = np.abs(w.V(s) * S) ** 2 + np.abs(w.W(s) * (1 - S)) ** 2
+    assert np.sqrt(Z.max()) <= d["lambda"] * (1 + 1e-6)
+    assert d["lower_bound"] <= d["lambda"]
+
+
+def test_cli_structure_cantilever_tip_mass():
+    """--structure cantilever-tip-mass (tip force, displacement at the tip), 2 modes, the
+    weights (3.26): a stable equalizer, certified against the library's own plant."""
+    d = _cli_json("minimax --structure cantilever-tip-mass --x 1 --modes 2 --tau1 1 --tau2 0.1 "
+                  "--starts 5 --format json --quiet".split())
+    num, den = _structure_plant("cantilever-tip-mass", 1.0, 2)
+    assert d["plant"]["num"] == num and d["plant"]["den"] == den
+    assert d["plant"]["rigid_body_modes"] == 0 and d["plant"]["actuator"] == "force"
+    assert len(den) == 5                                         # 2 flexible modes, no rigid body
+    assert d["stable"] and d["equalizer_max_deviation"] <= 1e-6
+    _check_design(d, num, den, flexible_weights(num, den, 1.0, 0.1))
+
+
+def test_cli_structure_thesis_3ft_is_the_num_den_path():
+    """thesis-3ft is BeamModel(beam_3ft(), n).transfer_function(x): the same JSON as --num/--den
+    with those coefficients."""
+    from flexsym.model import BeamModel
+    from flexsym.thesis import beam_3ft
+
+    tf = BeamModel(beam_3ft(), 2).transfer_function(1.5)
+    num = " ".join(repr(float(c)) for c in tf.num[0][0])
+    den = " ".join(repr(float(c)) for c in tf.den[0][0])
+    common = ["--tau1", "0.5", "--tau2", "0.1", "--format", "json", "--quiet"]
+    a = _cli_json(["minimax", "--structure", "thesis-3ft", "--x", "1.5", "--modes", "2", *common])
+    b = _cli_json(["minimax", "--num", num, "--den", den, *common])
+    plant = a.pop("plant")
+    assert a == b
+    assert plant["unit"] == "ft" and " ".join(repr(c) for c in plant["num"]) == num
+
+
+@pytest.mark.slow
+def test_cli_structure_thesis_3ft_one_mode_is_example_3_3():
+    """--example 3.3 designs on BeamModel(beam_3ft(), 1) at x = 0: the same as thesis-3ft there."""
+    common = ["--tau1", "0.5", "--tau2", "0.1", "--format", "json", "--quiet"]
+    a = _cli_json(["minimax", "--structure", "thesis-3ft", "--x", "0", "--modes", "1", *common])
+    b = _cli_json(["minimax", "--example", "3.3", *common])
+    assert a.pop("plant")["modes"] == 1
+    assert a == b
+
+
+@pytest.mark.parametrize("argv, word", [
+    ("--structure cantilever-tip-mass --example 3.3 --x 1", "not several"),
+    ("--structure cantilever-tip-mass --num 1 --den '1 0 0' --x 1", "not several"),
+    ("--structure cantilever-tip-mass --x 1.5", "--x must lie in [0, 1] m"),
+    ("--structure thesis-3ft --x -0.1", "--x must lie in [0, 3] ft"),
+    ("--structure cantilever-tip-mass --x nan", "--x must be finite"),
+    ("--structure cantilever-tip-mass", "needs --x"),
+    ("--structure cantilever-tip-mass --x 1 --modes 0", "--modes must lie in"),
+    ("--structure no-such-thing --x 0", "neither a preset"),
+    ("--structure /nonexistent/b.toml --x 0", "not found"),
+    ("--example 3.3 --x 0", "need --structure"),
+    ("--num 1 --den '1 0 0' --modes 2", "need --structure"),
+])
+def test_cli_structure_errors(capsys, argv, word):
+    import shlex
+
+    from flexsym.cli import main
+
+    rc = main(["minimax", *shlex.split(argv), "--tau1", "1", "--tau2", "0.1", "--quiet"])
+    err = capsys.readouterr().err
+    assert rc == 2 and word in err and len(err.strip().splitlines()) == 1, err
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name, x, rigid", [("slewing-link", 1.0, 1), ("free-free", 0.0, 2)])
+def test_cli_structure_rigid_body_modes(name, x, rigid):
+    """Rigid-body modes put a double pole at s = 0 (all share s²): the general method solves
+    the weights (3.26) — beta2 has right-half-plane roots (non-collocated zeros) — and the
+    equalizer is certified against the library's plant."""
+    d = _cli_json(["minimax", "--structure", name, "--x", repr(x), "--modes", "2", "--tau1",
+                   "0.5", "--tau2", "0.1", "--format", "json", "--quiet"])
+    num, den = _structure_plant(name, x, 2)
+    assert d["plant"]["rigid_body_modes"] == rigid and den[-2:] == [0.0, 0.0]
+    assert d["plant"]["num"] == num and d["plant"]["den"] == den
+    assert d["stable"]
+    _check_design(d, num, den, flexible_weights(num, den, 0.5, 0.1))
+
+
+@pytest.mark.slow
+def test_cli_structure_zero_plant(capsys):
+    """A hub fixes w(0): the displacement at x = 0 of the slewing link sees no mode."""
+    from flexsym.cli import main
+
+    rc = main("minimax --structure slewing-link --x 0 --tau1 1 --tau2 0.1 --quiet".split())
+    err = capsys.readouterr().err
+    assert rc == 2 and "fixes the displacement" in err and len(err.strip().splitlines()) == 1
