@@ -9,16 +9,37 @@ corresponding Python number is; ``bool`` never counts as a number.
 from __future__ import annotations
 
 import math
+import sys
 from numbers import Integral, Real
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import numpy as np
+if TYPE_CHECKING:
+    import numpy as np
 
 __all__ = ["mode_number", "integer", "digits", "prec", "positive", "real", "positions", "position"]
 
+_NUMPY_SCALARS: tuple[tuple, tuple, tuple] | None = None
+
+
+def _numpy_scalars() -> tuple[tuple, tuple, tuple]:
+    """NumPy's (integer, bool, floating) scalar types; three empty tuples before NumPy is loaded.
+
+    No NumPy scalar can exist before NumPy is imported, so the checks need not import it
+    (the command line's integer checks then run without NumPy: start-up time).
+    """
+    global _NUMPY_SCALARS
+    if _NUMPY_SCALARS is not None:
+        return _NUMPY_SCALARS
+    np = sys.modules.get("numpy")
+    if np is None or not hasattr(np, "floating"):  # not (yet completely) imported
+        return (), (), ()
+    _NUMPY_SCALARS = ((np.integer,), (np.bool_,), (np.floating,))
+    return _NUMPY_SCALARS
+
 
 def _is_int(value: Any) -> bool:
-    return isinstance(value, (Integral, np.integer)) and not isinstance(value, (bool, np.bool_))
+    np_int, np_bool, _ = _numpy_scalars()
+    return isinstance(value, (Integral, np_int)) and not isinstance(value, (bool, np_bool))
 
 
 def integer(value: Any, name: str, minimum: int | None = None, maximum: int | None = None) -> int:
@@ -64,8 +85,9 @@ def real(value: Any, name: str) -> float:
     """A finite real number (a Python, numpy or mpmath real; not bool, not complex)."""
     import mpmath
 
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (Real, np.floating,
-                                                                      np.integer, mpmath.mpf)):
+    np_int, np_bool, np_float = _numpy_scalars()
+    if isinstance(value, (bool, np_bool)) or not isinstance(value, (Real, np_float,
+                                                                     np_int, mpmath.mpf)):
         raise ValueError(f"{name} must be a real number, got {value!r}")
     v = float(value)
     if not math.isfinite(v):
@@ -77,8 +99,9 @@ def positive(value: Any, name: str) -> float:
     """A positive finite real number."""
     import mpmath
 
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (Real, np.floating,
-                                                                      np.integer, mpmath.mpf)):
+    np_int, np_bool, np_float = _numpy_scalars()
+    if isinstance(value, (bool, np_bool)) or not isinstance(value, (Real, np_float,
+                                                                     np_int, mpmath.mpf)):
         raise ValueError(f"{name} must be a positive real number, got {value!r}")
     v = float(value)
     if not math.isfinite(v) or v <= 0:
@@ -88,6 +111,8 @@ def positive(value: Any, name: str) -> float:
 
 def positions(x: Any, L: float, name: str = "x") -> np.ndarray:
     """Positions on a beam of length ``L``: a real array with every entry in [0, L]."""
+    import numpy as np
+
     try:
         arr = np.asarray(x)
     except Exception as exc:  # ragged input and the like

@@ -38,12 +38,12 @@ from types import SimpleNamespace
 from typing import TYPE_CHECKING, Any, NamedTuple
 
 import mpmath
-import numpy as np
 
 from . import _validate
 from .errors import CertificationError
 
 if TYPE_CHECKING:  # SymPy is imported by the symbolic functions only (the numerics start fast)
+    import numpy as np  # and NumPy by the float64 ones (mode_constants runs without it)
     import sympy as sp
 
 __all__ = [
@@ -487,6 +487,8 @@ def kL_offset(i: int, digits: int = 15) -> mpmath.mpf:
 
 def kL_float(n: int) -> np.ndarray:
     """k_i L for i = 1..n as a float64 array (correctly rounded from 30 digits)."""
+    import numpy as np
+
     n = _validate.mode_number(n, "n")
     return np.array([float(_kL_cached(i, 20)[0]) for i in range(1, n + 1)])
 
@@ -1071,6 +1073,8 @@ def mode_shape(i: int, x, L: float = 1.0) -> np.ndarray | float:
     float or numpy.ndarray
         Same shape as ``x``.
     """
+    import numpy as np
+
     i = _validate.mode_number(i)
     L = _validate.positive(L, "L")
     xa = _validate.positions(x, L)
@@ -1097,6 +1101,8 @@ def mode_shape_textbook(i: int, x, L: float = 1.0):
     Kept to show why :func:`mode_shape` exists: cosh and sinh of k_i L ~ e^{k_i L}
     cancel, and beyond mode ~12 the result has no correct digit.
     """
+    import numpy as np
+
     i = _validate.mode_number(i)
     L = _validate.positive(L, "L")
     xa = _validate.positions(x, L)

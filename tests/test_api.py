@@ -52,11 +52,14 @@ def test_import_is_lazy():
     assert out.stdout.split() == ["False", "False"]
 
 
-def _imported(code: str) -> set[str]:
-    """The heavy optional libraries in sys.modules after running ``code`` in a fresh interpreter."""
+_HEAVY = ("sympy", "matplotlib", "scipy", "slycot", "control")
+
+
+def _imported(code: str, names: tuple[str, ...] = _HEAVY) -> set[str]:
+    """Which of ``names`` (default: the heavy optional libraries) are in sys.modules after
+    running ``code`` in a fresh interpreter."""
     probe = (f"{code}\nimport sys\n"
-             "print(*sorted(m for m in ('sympy', 'matplotlib', 'scipy', 'slycot', 'control')"
-             " if m in sys.modules))")
+             f"print(*sorted(m for m in {names!r} if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True)
     return set(out.stdout.split())
 
@@ -75,3 +78,26 @@ def test_numerics_and_cli_start_without_sympy(code):
 
 def test_the_import_probe_can_fail():
     assert _imported("import sympy") == {"sympy"}
+
+
+_COMPUTE_LIBRARIES = ("scipy", "control", "flint", "dask", "pyarrow", "sympy", "matplotlib",
+                      "tqdm")
+
+
+def test_the_cli_parser_imports_no_computing_library():
+    """The full parser (every subcommand's options and --help) is built without importing a
+    library any subcommand computes with: each subcommand imports them when it runs."""
+    assert _imported("import flexsym.cli; flexsym.cli._parser()", _COMPUTE_LIBRARIES) == set()
+
+
+def test_a_subcommand_imports_only_its_own_cli_module():
+    """``flexsym modes …`` registers the modes subcommand alone (its --structure option comes
+    from flexsym.cli.structure), and its run needs neither NumPy nor a progress bar."""
+    from flexsym.cli import SUBCOMMANDS
+
+    names = tuple(f"flexsym.cli.{n}" for n in SUBCOMMANDS) + ("numpy", "tqdm")
+    code = ("import contextlib, io, flexsym.cli\n"
+            "with contextlib.redirect_stdout(io.StringIO()):\n"
+            "    assert flexsym.cli.main(['modes', '--count', '5']) == 0")
+    assert _imported(code, names) == {"flexsym.cli.modes", "flexsym.cli.structure"}
+    assert _imported(code + "\nimport numpy", names) >= {"numpy"}  # the probe sees numpy

@@ -202,3 +202,25 @@ def test_structure_bad_toml_one_line_exit_2(capsys, tmp_path):
                  '[tip]\nkind = "free"\n')
     rc, _out, err = _run(capsys, "modes", "--structure", str(p))
     assert rc == 2 and "foo" in err and err.count("\n") == 1
+
+
+def test_one_subcommands_parser_is_that_of_the_full_parser():
+    """main() builds only the parser of the subcommand it is given: its usage and --help are
+    byte for byte those of the same subcommand in the full parser (what ``flexsym --help``
+    and an unknown subcommand use)."""
+    import argparse
+
+    from flexsym.cli import SUBCOMMANDS, _parser
+
+    def subparsers(p):
+        (action,) = [a for a in p._actions if isinstance(a, argparse._SubParsersAction)]
+        return action.choices
+
+    full = subparsers(_parser())
+    assert list(full) == list(SUBCOMMANDS)
+    assert list(subparsers(_parser(["--help", "modes"]))) == list(SUBCOMMANDS)
+    for name in SUBCOMMANDS:
+        one = subparsers(_parser([name, "--help"]))
+        assert list(one) == [name]
+        assert one[name].format_help() == full[name].format_help(), name
+        assert one[name].format_usage() == full[name].format_usage(), name

@@ -28,11 +28,19 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
-def _parser() -> argparse.ArgumentParser:
+def _parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
+    """The parser of every subcommand; of the one subcommand ``argv`` starts with, if it does.
+
+    Only that subcommand's module is imported then (start-up time): its parse, its
+    errors and its ``--help`` are those of the full parser, since a subcommand's parser
+    does not depend on the others.  Anything else (no subcommand, an option or an unknown
+    name first) gets the full parser and its usage, help and errors.
+    """
     p = _Parser(prog="flexsym", description=(
         "Rebuild and check the dissertation 'Robust Control of Flexible Structures'."))
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
-    for name in SUBCOMMANDS:
+    names = [argv[0]] if argv and argv[0] in SUBCOMMANDS else SUBCOMMANDS
+    for name in names:
         importlib.import_module(f"flexsym.cli.{name}").register(sub)
     return p
 
@@ -41,8 +49,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``flexsym`` console script."""
     from ..errors import FlexsymError
 
-    parser = _parser()
     argv = list(sys.argv[1:] if argv is None else argv)
+    parser = _parser(argv)
     args = parser.parse_args(_join_negative_values(parser, argv))
     try:
         return args.func(args)

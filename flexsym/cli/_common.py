@@ -4,8 +4,6 @@ from __future__ import annotations
 import argparse
 import sys
 
-from ..thesis import beam_3ft
-
 __all__ = [
     "CliError", "progress_printer", "beam_options", "beam_from_args", "output_file", "upper_str",
 ]
@@ -48,6 +46,7 @@ def beam_options(q: argparse.ArgumentParser) -> None:
 
 def beam_from_args(args: argparse.Namespace):
     from ..model import Beam
+    from ..thesis import beam_3ft
 
     user = [args.length, args.EI, args.rho]
     if any(v is not None for v in user):

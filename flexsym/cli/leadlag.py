@@ -11,8 +11,6 @@ import json
 import math
 import sys
 
-from ..thesis import beam_3ft
-from ..thesis.printed import EXAMPLE_3_5_H
 from ._common import output_file
 
 __all__ = ["register"]
@@ -67,6 +65,8 @@ def _cmd_leadlag(args: argparse.Namespace) -> int:
     from ..rootlocus import k_stability
     from ..model import BeamModel
     from ..plots import root_locus_plot
+    from ..thesis import beam_3ft
+    from ..thesis.printed import EXAMPLE_3_5_H
 
     if args.modes < 1 or args.modes > 40:
         raise ValueError(f"--modes must be in 1..40, got {args.modes}")

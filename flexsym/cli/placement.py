@@ -11,8 +11,6 @@ import argparse
 import json
 import sys
 
-import numpy as np
-
 from .. import _validate
 from ._common import progress_printer
 
@@ -113,6 +111,8 @@ def _cz(z) -> dict:
 
 
 def _cmd_placement(args: argparse.Namespace) -> int:
+    import numpy as np
+
     from ..model import Beam, BeamModel
     from ..placement import optimal_sensor_placement, state_feedback_gain
 

@@ -14,8 +14,6 @@ import json
 import math
 from pathlib import Path
 
-import numpy as np
-
 from ._common import CliError, upper_str
 
 __all__ = ["register"]
@@ -127,6 +125,7 @@ def _loop(args):
 
     def margins(rtol):
         import control
+        import numpy as np
 
         Ae, Be, Ce = plant
         n, r = Ae.shape[0], rom[0].shape[0]
