@@ -292,3 +292,25 @@ def test_cli_structure_zero_plant(capsys):
     rc = main("minimax --structure slewing-link --x 0 --tau1 1 --tau2 0.1 --quiet".split())
     err = capsys.readouterr().err
     assert rc == 2 and "fixes the displacement" in err and len(err.strip().splitlines()) == 1
+
+
+@pytest.mark.slow
+def test_cli_structure_refusal_is_one_line(capsys):
+    """The thesis beam sensed at its free tip, 3 modes (non-collocated): when the search finds
+    no certified equalizer the CLI says so in one line — the float64 overflows of diverging
+    starts (two numpy RuntimeWarnings with 5 random starts, seed 0) are not printed."""
+    import warnings
+
+    from flexsym.cli import main
+
+    with warnings.catch_warnings(record=True) as shown:
+        warnings.simplefilter("always")
+        rc = main("minimax --structure thesis-3ft --x 3 --modes 3 --tau1 0.5 --tau2 0.1 "
+                  "--starts 5 --format json --quiet".split())
+    assert not [w for w in shown if issubclass(w.category, RuntimeWarning)]
+    out, err = capsys.readouterr()
+    if rc == 0:     # a certified design: then it must be stable and certified
+        d = json.loads(out)
+        assert d["stable"] and d["equalizer_max_deviation"] <= 1e-6
+    else:
+        assert rc == 2 and len(err.strip().splitlines()) == 1 and "equalizer" in err, err

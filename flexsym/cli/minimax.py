@@ -14,6 +14,7 @@ import argparse
 import json
 import math
 import sys
+import warnings
 
 import numpy as np
 
@@ -198,14 +199,19 @@ def _run(args: argparse.Namespace) -> int:
         else:
             w = minimax.flexible_weights(num, den, t1, t2, reading=args.reading)
     progress = (not args.quiet) and sys.stderr.isatty()
-    try:
-        if args.V_num is None:
-            r = minimax.minimax_design(num, den, w, starts=args.starts, seed=args.seed, progress=progress)
-        else:
-            r = minimax.mixed_sensitivity(num, den, w, on=on, starts=args.starts, seed=args.seed,
-                                          progress=progress)
-    except RuntimeError as exc:
-        raise ValueError(str(exc)) from exc
+    # a start that diverges overflows in float64 (numpy RuntimeWarnings on stderr); the result
+    # is judged by its equalizer certificate, so the search runs with them silenced
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        try:
+            if args.V_num is None:
+                r = minimax.minimax_design(num, den, w, starts=args.starts, seed=args.seed,
+                                           progress=progress)
+            else:
+                r = minimax.mixed_sensitivity(num, den, w, on=on, starts=args.starts,
+                                              seed=args.seed, progress=progress)
+        except RuntimeError as exc:
+            raise ValueError(str(exc)) from exc
     out = {"lambda": r.lam, "lower_bound": r.lower_bound,
            "controller": {"num": r.rho.tolist(), "den": r.sigma.tolist()},
            "closed_loop_poles": [[float(p.real), float(p.imag)] for p in r.closed_loop_poles],
@@ -245,7 +251,7 @@ def register(subparsers) -> None:
                     "n-mode modal transfer function from the structure's actuator to the "
                     "displacement at x; thesis-3ft is the dissertation's beam model).  Example: "
                     "flexsym minimax --structure cantilever-tip-mass --x 1 --modes 2 "
-                    "--tau1 0.5 --tau2 0.1")
+                    "--tau1 1 --tau2 0.1")
     p.add_argument("--example", choices=sorted(_EXAMPLES),
                    help="; ".join(f"{k}: {v}" for k, v in _EXAMPLES.items()))
     p.add_argument("--num", help="plant numerator, descending powers, e.g. '0.0121 0 0.0807'")
