@@ -261,6 +261,13 @@ def test_reproduce_failure_leaves_previous_report(tmp_path, capsys, monkeypatch)
     assert not [p for p in out.iterdir() if p.name.startswith(".partial")]
 
 
+def _sigint_default():
+    """In the child: SIGINT back to its default, as at an interactive terminal.  A test run
+    started in the background of a non-interactive shell inherits SIGINT ignored, and Python
+    keeps an ignored SIGINT ignored, so the signal this test sends would never arrive."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def test_reproduce_ctrl_c_in_a_real_process(tmp_path):
     """SIGINT during a real run: exit 130, the previous report intact, no staging left."""
     out = tmp_path / "R"
@@ -272,13 +279,18 @@ def test_reproduce_ctrl_c_in_a_real_process(tmp_path):
     before = (out / "claims.json").read_bytes()
     proc = subprocess.Popen([sys.executable, "-m", "flexsym.cli", "reproduce", "--only", "CH2",
                              "--out", str(out), "--quiet", "--jobs", "1"], env=env,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=_sigint_default)
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline and not list(out.glob(".partial-*")):
         time.sleep(0.05)  # wait until the staging directory exists: the run is under way
     proc.send_signal(signal.SIGINT)
     _out, err = proc.communicate(timeout=120)
-    assert proc.returncode == 130, err
+    # 130, or death by SIGINT (−2, which a shell reports as 130 too): CPython re-raises
+    # SIGINT at exit when a KeyboardInterrupt passed through a nested exec'd code object on
+    # its way to our handler, which depends on where the signal lands
+    assert proc.returncode in (130, -signal.SIGINT), err
+    assert "interrupted" in err and "Traceback" not in err, err
     assert (out / "claims.json").read_bytes() == before
     assert not list(out.glob(".partial-*"))
 
