@@ -11,19 +11,19 @@ Boundary value problem
 In the Laplace domain (zero initial conditions) EI W'''' + ρ s² W = 0 on [0, L], so with
 β⁴ = −ρ s²/EI, W = A cos βx + B sin βx + C cosh βx + D sinh βx.  The boundary conditions
 are the natural ones of Hamilton's principle with the attachments (point mass m, rotary
-inertia J) and the actuator's generalised force on the right:
+inertia J) and the actuator's generalised force on the right::
 
-=================  ============================  =======================================
-end                x = 0 (base)                  x = L (tip)
-=================  ============================  =======================================
-clamped            W = 0, W' = 0                 W = 0, W' = 0
-pinned             W = 0, EI W'' = J s² W'       W = 0, EI W'' = −J s² W'
-free               EI W'' = J s² W',             EI W'' = −J s² W',
-                   EI W''' = −m s² W             EI W''' = m s² W  (− F: tip force)
-sliding            W' = 0, EI W''' = −m s² W     W' = 0, EI W''' = m s² W  (− F)
-translating        W' = 0, EI W''' = F − M s² W  —
-hub                W = 0, EI W'' = J_h s² W' − τ —
-=================  ============================  =======================================
+    =================  ============================  =======================================
+    end                x = 0 (base)                  x = L (tip)
+    =================  ============================  =======================================
+    clamped            W = 0, W' = 0                 W = 0, W' = 0
+    pinned             W = 0, EI W'' = J s² W'       W = 0, EI W'' = −J s² W'
+    free               EI W'' = J s² W',             EI W'' = −J s² W',
+                       EI W''' = −m s² W             EI W''' = m s² W  (− F: tip force)
+    sliding            W' = 0, EI W''' = −m s² W     W' = 0, EI W''' = m s² W  (− F)
+    translating        W' = 0, EI W''' = F − M s² W  —
+    hub                W = 0, EI W'' = J_h s² W' − τ —
+    =================  ============================  =======================================
 
 (the work of the input is τ δW'(0), F δW(0) or F δW(L), the same generalised forces
 b_k = φ_k'(0), φ_k(0), φ_k(L) as the modal family, so P_n → P).  SymPy forms the 4×4
@@ -465,7 +465,7 @@ def _roots(tf, which: str, count: int, branches: Sequence[str], step: float,
 def exact_structure_zeros(structure: Structure, x: float, count: int = 5, digits: int = 15,
                           *, step: float = 0.05, mu_max: float = 200.0
                           ) -> list[ExactStructureZero]:
-    """The first ``count`` zeros (by |λ|) of the exact P(s; x) on the real λ branches.
+    """The first ``count`` zeros (by ``|λ|``) of the exact P(s; x) on the real λ branches.
 
     The PDE counterpart of the zeros of §3.1.1 of [Thesis]_ for any uniform structure.
     Found by a sign-change scan in μ = βL (step ``step``, no completeness proof, complex
@@ -478,7 +478,7 @@ def exact_structure_zeros(structure: Structure, x: float, count: int = 5, digits
     x : float
         Sensor position.
     count : int
-        Number of zeros (both branches together, by increasing |λ|).
+        Number of zeros (both branches together, by increasing ``|λ|``).
     digits : int
         Relative width of the βL balls (10^-digits).
     step, mu_max : float
@@ -545,7 +545,7 @@ def exact_structure_poles(structure: Structure, count: int = 5, digits: int = 15
 
 @dataclass(frozen=True)
 class ZeroConvergence:
-    """Relative errors |λ_n − λ|/|λ| of the n-mode zeros against the exact ones.
+    """Relative errors ``|λ_n − λ|/|λ|`` of the n-mode zeros against the exact ones.
 
     Attributes
     ----------

@@ -356,7 +356,7 @@ class BeamFamily(PlantFamily):
         return ModalModel.from_beam_model(self._model, [("displacement", x)])
 
     def transfer_function(self, x):
-        """(3.7) as a python-control TransferFunction (:meth:`BeamModel.transfer_function`)."""
+        """(3.7) as a python-control TransferFunction (:meth:`flexsym.model.BeamModel.transfer_function`)."""
         return self._model.transfer_function(x)
 
     def state_space(self, positions: Sequence[float] = (), rates: Sequence[float] = ()):

@@ -181,7 +181,7 @@ def cost_profile(num, den, weights: Weights, K, omega, *, on: str = "T") -> tupl
     """``|V S(jω)|²`` and ``|W T(jω)|²`` (or ``|W_u K S(jω)|²``) of a controller K on P = Ψ/Φ.
 
     K is a python-control LTI system with u = K·e (or a (μ, p, D) triple of
-    :func:`_eig_form_hp`).  S = 1/(1 + PK), T = PK/(1 + PK); W·T is evaluated as
+    ``_eig_form_hp``).  S = 1/(1 + PK), T = PK/(1 + PK); W·T is evaluated as
     (WP)·K·S so the improper W of (3.26) and the cancelled axis factors cause no 0/0
     (an improper C·S weight is evaluated as a polynomial ratio, K·S decaying).
     """

@@ -1446,7 +1446,7 @@ def _shift_track(Psi, Phi, w, on, G0: _General, eps0: float, pts, band, max_nfev
 
 
 def _gamma_starts(G: _General):
-    """Closed-loop roots of |λ| = ∞ (Remark 1 of §3.2.1 of [Thesis]_): the Hurwitz roots of γ.
+    """Closed-loop roots of ``|λ| = ∞`` (Remark 1 of §3.2.1 of [Thesis]_): the Hurwitz roots of γ.
 
     γ has deg χ + 1 Hurwitz roots; one start drops each of them (largest first;
     a dropped complex pair is replaced by one real root of its modulus).
@@ -1623,12 +1623,12 @@ def _bounds(G: _General) -> MixedBounds:
 
 
 def mixed_sensitivity_bounds(num, den, weights: Weights, *, on: str = "T") -> MixedBounds:
-    """Lower bounds on min over stabilising C of sup_ω (|VS|² + |WT|²)^{1/2} (or with W_u C S).
+    """Lower bounds on min over stabilising C of sup_ω ``(|VS|² + |WT|²)^(1/2)`` (or with W_u C S).
 
     Two bounds, each valid for every stabilising compensator:
 
-    * pointwise: S + T = 1 at every frequency, so |VS|² + |W_eff T|² ≥
-      |V|²|W_eff|²/(|V|² + |W_eff|²) (W_eff = W, or W_u/P); its supremum over ω is
+    * pointwise: S + T = 1 at every frequency, so ``|VS|² + |W_eff T|² ≥
+      |V|²|W_eff|²/(|V|² + |W_eff|²)`` (W_eff = W, or W_u/P); its supremum over ω is
       λ₀² of (3.24) of [Thesis]_ (η/γ with the reduced data), computed exactly at
       the critical points in u = ω²;
     * interpolation (Nevanlinna–Pick): at an open-RHP plant zero z, S(z) = 1, so the
@@ -1653,7 +1653,7 @@ def mixed_sensitivity_bounds(num, den, weights: Weights, *, on: str = "T") -> Mi
     Examples
     --------
     P = (1 − s)/((s + 1)(0.1s + 1)) has the RHP zero z = 1, where S(1) = 1: any
-    stabilising C has ‖VS‖∞ ≥ |V(1)| (maximum modulus), which the Pick bound reproduces
+    stabilising C has ‖VS‖∞ ≥ ``|V(1)|`` (maximum modulus), which the Pick bound reproduces
     for a single interpolation point:
 
     >>> w = Weights([0.5, 1.0], [1.0, 1e-2], [0.2], [1.0])
@@ -1661,7 +1661,7 @@ def mixed_sensitivity_bounds(num, den, weights: Weights, *, on: str = "T") -> Mi
     >>> bool(np.isclose(b.interpolation, abs((0.5 + 1) / (1 + 1e-2))))
     True
 
-    The pointwise bound is the supremum of |V|²|W_eff|²/(|V|² + |W_eff|²), W_eff = W_u/P:
+    The pointwise bound is the supremum of ``|V|²|W_eff|²/(|V|² + |W_eff|²)``, W_eff = W_u/P:
 
     >>> s = 1j * np.logspace(-4, 4, 20001)
     >>> V = (0.5 * s + 1) / (s + 1e-2)
@@ -1670,7 +1670,7 @@ def mixed_sensitivity_bounds(num, den, weights: Weights, *, on: str = "T") -> Mi
     >>> bool(b.pointwise >= grid), bool(np.isclose(b.pointwise, grid, rtol=1e-5))
     (True, True)
 
-    Here it is approached as ω → ∞, where W_eff → ∞ and the bound tends to |V(∞)| = 0.5:
+    Here it is approached as ω → ∞, where W_eff → ∞ and the bound tends to ``|V(∞)|`` = 0.5:
 
     >>> b.omega_pointwise, round(b.pointwise, 12)
     (inf, 0.5)
@@ -1745,7 +1745,7 @@ def mixed_sensitivity(num, den, weights: Weights, *, on: str = "T", starts: int 
     Notes
     -----
     Starting points, in this order: (1) the Hurwitz roots of γ (the closed loop
-    for |λ| = ∞, Remark 1 of §3.2.1), one root dropped (two variants first, the
+    for ``|λ| = ∞``, Remark 1 of §3.2.1), one root dropped (two variants first, the
     others after (2)); (2) for problems with
     imaginary-axis roots, the stable equalizer of the problem shifted by
     ε = (0.03, 0.1, 0.3)·ω_s (every axis root r → r − ε) from (1), continued to ε = 0;
