@@ -2403,14 +2403,15 @@ class NaturalModes:
         key = ("rigid-float", k)
         if key in self._float_cache:
             return self._float_cache[key]
-        polys = self._rigid[k - 1]
+        polys, q = self._rigid[k - 1]
+        scale = math.sqrt(q.p / q.q) if max(q.p, q.q) < 2**1000 else float(mpmath.sqrt(_mpq(q)))
         L = self._problem.structure.length
         fns = [[sp.lambdify(_tau, sp.diff(pj, _tau, n) / (float(self._problem.lengths[j]) * L) ** n,
                             "numpy") for n in range(4)] for j, pj in enumerate(polys)]
 
         def ev(j, s, n):
             t = s / (float(self._problem.lengths[j]) * L)
-            return np.broadcast_to(np.asarray(fns[j][n](t), dtype=float), np.shape(s))
+            return np.broadcast_to(scale * np.asarray(fns[j][n](t), dtype=float), np.shape(s))
         self._float_cache[key] = ev
         return ev
 
@@ -2418,8 +2419,18 @@ class NaturalModes:
         key = ("rigid-" + kind, k, j, n)
         cache = self._mp_cache if kind == "mp" else self._arb_cache
         if key not in cache:
-            e = sp.diff(self._rigid[k - 1][j], _tau, n) / self._problem.lengths[j] ** n
-            cache[key] = (_compile_mp if kind == "mp" else _compile_arb)(e, (_tau,))
+            polys, q = self._rigid[k - 1]
+            e = sp.diff(polys[j], _tau, n) / self._problem.lengths[j] ** n
+            g = (_compile_mp if kind == "mp" else _compile_arb)(e, (_tau,))
+            if kind == "mp":
+                def f(t, g=g, q=q):
+                    return mpmath.sqrt(_mpq(q)) * g(t)
+            else:
+                def f(t, g=g, q=q):
+                    import flint
+
+                    return (flint.arb(q.p) / q.q).sqrt() * g(t)
+            cache[key] = f
         return cache[key]
 
     def _rigid_mp(self, k: int, j: int, t, n: int):
@@ -2501,8 +2512,16 @@ def _normalise_arb(P: _Problem, coeffs, betas):
     return [[v * scale for v in cj] for cj in coeffs]
 
 
-def _rigid_modes(P: _Problem) -> list[list[sp.Expr]]:
-    """The ω = 0 null space: per segment a cubic in τ = s/ℓ, mass-orthonormalised (exact)."""
+def _rigid_modes(P: _Problem) -> list[tuple[list[sp.Expr], sp.Rational]]:
+    """The ω = 0 null space: per segment a cubic in τ = s/ℓ, mass-orthogonal (exact).
+
+    Each mode is returned as (cubics, q): the cubics have rational coefficients and
+    √q · cubics is mass-normalised.  The square root is kept apart and taken by the
+    evaluators (float64, mpmath, an arb ball) because SymPy, with python-flint's integers
+    as its ground type, raises OverflowError looking for perfect powers in the large
+    integers that √q times rational coefficients produce (decimal segment data such as
+    ρ = 1.5512459801349094 give hundreds of digits).
+    """
     d = P.derivation
     S = d.symbols
     n = P.n
@@ -2544,17 +2563,21 @@ def _rigid_modes(P: _Problem) -> list[list[sp.Expr]]:
             if P.attach[key] != 0:
                 tot += P.attach[key] * sp.diff(f[seg], x, m).subs(x, Pt) * sp.diff(
                     g[seg], x, m).subs(x, Pt)
-        return sp.nsimplify(tot)
+        tot = sp.expand(tot)
+        if not tot.is_Rational:  # exact data, polynomial shapes: the integral is rational
+            raise CertificationError(f"rigid-body inner product is not rational: {tot}")
+        return tot  # (sp.nsimplify here turned large rationals into nearby radicals)
 
     target = sum(r * l for r, l in zip(P.rho, P.lengths))
     out: list[list[sp.Expr]] = []
+    scales: list[sp.Rational] = []
     for vec in basis:
         f = shape(vec)
         for g in out:
-            c = inner(f, g) / target
+            c = inner(f, g) / inner(g, g)
             f = [sp.expand(fj - c * gj) for fj, gj in zip(f, g)]
         nrm = inner(f, f)
-        f = [sp.expand(fj * sp.sqrt(target / nrm)) for fj in f]
+        scales.append(sp.Rational(target / nrm))
         for m in _SIGN_ORDER[P.structure.base.kind] + (0, 1):
             v = sp.diff(f[0], x, m).subs(x, 0)
             if v != 0:
@@ -2563,8 +2586,8 @@ def _rigid_modes(P: _Problem) -> list[list[sp.Expr]]:
                 break
         out.append(f)
     # in the local coordinate τ = (x − X_j)/ℓ_j of each segment
-    return [[sp.expand(fj.subs(x, X[j] + _tau * P.lengths[j])) for j, fj in enumerate(f)]
-            for f in out]
+    return [([sp.expand(fj.subs(x, X[j] + _tau * P.lengths[j])) for j, fj in enumerate(f)], q)
+            for f, q in zip(out, scales)]
 
 
 def natural_modes(structure: Structure, count: int, digits: int = 15) -> NaturalModes:
