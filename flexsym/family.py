@@ -179,7 +179,8 @@ class PlantFamily:
 
     def infinity_detail(self, x: float, before: float) -> tuple[str, bool]:
         """(detail text, whether a zero enters the right half plane) of a passage at x,
-        ``before`` being :meth:`infinity_value` just left of it."""
+        ``before`` being :meth:`infinity_value` just left of it; None instead of the bool
+        when no zero passes through ∞ there (the whole numerator vanishes at x)."""
         raise NotImplementedError
 
     def crossing_poles(self) -> list[CrossingPole]:
@@ -620,9 +621,14 @@ class ModalFamily(PlantFamily):
 
         return sum(self._residue_balls(x, _PREC), flint.arb(0))
 
-    def infinity_detail(self, x: float, before: float) -> tuple[str, bool]:
+    def infinity_detail(self, x: float, before: float) -> tuple[str, bool | None]:
         # near Σ K_k = 0 the largest zero is λ ≈ Σ K_k d_k / Σ K_k
         R = self.residues(x)
+        scale = float(np.abs(self.residues(np.linspace(0.0, self.length, 201))).max())
+        if float(np.abs(R).max()) <= 1e-9 * scale:
+            # every residue vanishes here (a node of every mode shape: P(s; x) ≡ 0): the
+            # numerator loses a common factor, no zero passes through ∞ (None: not an event)
+            return ("Σ K_i = 0 because every residue vanishes (P ≡ 0 at this x)", None)
         s1 = float(np.sum(R * self.poles2))
         after = -1.0 if before > 0 else 1.0
         enters = (s1 > 0) == (after > 0)

@@ -440,6 +440,8 @@ def _infinity_events(fam: PlantFamily, grid: int | None) -> list[tuple[Event, bo
         root = _locate(lambda x: float(fam.infinity_value(x)), xs[k], xs[k + 1])
         root, ok = _certified_root(fam.infinity_ball, root, fam.length)
         detail, enters = fam.infinity_detail(root, f[k])
+        if enters is None:  # Σ K = 0 only because the whole numerator vanishes there
+            continue
         out.append((Event("zero at infinity", _fmt(root), detail, ok), enters))
     return out
 

@@ -177,6 +177,9 @@ def _cosine_family(d, b, freqs, phases):
 @settings(max_examples=25, suppress_health_check=[HealthCheck.too_slow])
 @given(_gaps, _logs, st.lists(st.floats(1.0, 9.0), min_size=8, max_size=8),
        st.lists(st.floats(0.0, 3.0), min_size=8, max_size=8), st.integers(0, 1))
+# two modes with one shape: every residue vanishes at x = π/2 − 1, P ≡ 0 there and no zero
+# passes through ∞ (it was reported as one; now not an event)
+@example(gaps=[1.0, 1.0], logs=[0.0] * 8, freqs=[1.0] * 8, phases=[1.0, 1.0] + [0.0] * 6, rigid=0)
 def test_zero_at_infinity_exactly_where_the_gain_sum_vanishes(gaps, logs, freqs, phases,
                                                               rigid):
     """Theorem 3.1 part 3 for a modal sum: N(λ) = (ΣK_k) λ^D + …, so a zero passes through
