@@ -71,6 +71,7 @@ from sympy.core.function import AppliedUndef
 
 from . import _validate
 from .errors import CertificationError
+from .modes import _two_prod  # Dekker's error-free product, one home
 from .hamilton import first_variation, move_derivatives_off, variation_coefficients
 from .structure import End, Segment, Structure
 
@@ -1876,21 +1877,6 @@ def _problem(structure: Structure) -> _Problem:
 # n-th derivative / β^n of (e^{-a}, e^{a-u}, cos a, sin a): signs and which function
 _HAT_COS = [(1, "cos"), (-1, "sin"), (-1, "cos"), (1, "sin")]     # cos(a + nπ/2)
 _HAT_SIN = [(1, "sin"), (1, "cos"), (-1, "sin"), (-1, "cos")]     # sin(a + nπ/2)
-
-_SPLIT = 134217729.0  # 2^27 + 1, Veltkamp's splitting constant
-
-
-def _two_prod(a: float, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Error-free product a·b = p + e (Dekker), vectorised over b."""
-    p = a * b
-    ca = _SPLIT * a
-    ahi = ca - (ca - a)
-    alo = a - ahi
-    cb = _SPLIT * b
-    bhi = cb - (cb - b)
-    blo = b - bhi
-    e = ((ahi * bhi - p) + ahi * blo + alo * bhi) + alo * blo
-    return p, e
 
 
 def _dd(value) -> tuple[float, float]:
