@@ -56,12 +56,11 @@ def load_structure_arg(text: str, option: str = "--structure"):
     translating-base, free-tip structure) or a TOML file."""
     from pathlib import Path
 
-    from ..structure import PRESETS, End, Segment, Structure, load_structure, preset
+    from ..structure import PRESETS, load_structure, preset
+    from ..thesis import structure_3ft
 
     if text == "thesis-3ft":
-        b = beam_3ft()
-        return Structure((Segment(b.length, b.EI, b.rho),), End("translating"), End("free"),
-                         name=b.name, unit=b.unit)
+        return structure_3ft()
     if text in PRESETS:
         return preset(text)
     if text.endswith(".toml") or Path(text).exists():
