@@ -428,14 +428,14 @@ def stable_poly(params, n_real: int, form: str = "remark2") -> np.ndarray:
     if n_real + 2 * npairs != p.size:
         raise ValueError("stable_poly: need n_real + 2·pairs parameters")
     r, g, h = p[:n_real], p[n_real:n_real + npairs], p[n_real + npairs:]
-    out = np.ones(1)
+    out = np.ones(1)  # every factor is monic: np.convolve is np.polymul here, bit for bit
     for ri in r:
-        out = np.polymul(out, [1.0, ri * ri])
+        out = np.convolve(out, [1.0, ri * ri])
     for gi, hi in zip(g, h):
         if form == "remark2":
-            out = np.polymul(out, [1.0, 2 * gi * gi, gi**4 + hi * hi])
+            out = np.convolve(out, [1.0, 2 * gi * gi, gi**4 + hi * hi])
         elif form == "quadratic":
-            out = np.polymul(out, [1.0, gi * gi, hi * hi])
+            out = np.convolve(out, [1.0, gi * gi, hi * hi])
         else:
             raise ValueError("form must be 'remark2' or 'quadratic'")
     return out
@@ -558,9 +558,14 @@ def _proper_plant(num, den) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _Z(s, NV, DV, NW, DW, sigma, rho, chi):
+    return _Z_at(s, *(np.polyval(p, s) for p in (NV, DV, NW, DW)), sigma, rho, chi)
+
+
+def _Z_at(s, nv, dv, nw, dw, sigma, rho, chi):
+    """:func:`_Z` with the weights' values nv, dv, nw, dw at ``s`` given (a solver's fixed points)."""
     c = np.polyval(chi, s)
-    return (np.abs(np.polyval(NV, s) * np.polyval(sigma, s) / (np.polyval(DV, s) * c)) ** 2
-            + np.abs(np.polyval(NW, s) * np.polyval(rho, s) / (np.polyval(DW, s) * c)) ** 2)
+    return (np.abs(nv * np.polyval(sigma, s) / (dv * c)) ** 2
+            + np.abs(nw * np.polyval(rho, s) / (dw * c)) ** 2)
 
 
 def _frequency_band(Psi, Phi, w: Weights) -> tuple[float, float]:
@@ -829,14 +834,20 @@ def minimax_parametrized(num, den, weights: Weights, x0, *, form: str = "remark2
         sigma, rho = solve(chi)
         return sigma, rho, chi
 
+    # the constant leading factors of (3.28)'s products, formed once (polymul multiplies
+    # left to right, so polymul(F, σ, σ*) is polymul(DW, DW*, NV, NV*, σ, σ*) bit for bit)
+    FL1 = polymul(DW, adjoint(DW), NV, adjoint(NV))
+    FL2 = polymul(DV, adjoint(DV), NW, adjoint(NW))
+    FR = polymul(DV, adjoint(DV), DW, adjoint(DW))
+    at_pts = [np.polyval(p, pts) for p in (NV, DV, NW, DW)]
+
     def fun(x):
         sigma, rho, chi = unpack(x)
         if equations == "coefficients":   # (3.28) coefficient by coefficient, unscaled
-            L = polyadd(polymul(DW, adjoint(DW), NV, adjoint(NV), sigma, adjoint(sigma)),
-                        polymul(DV, adjoint(DV), NW, adjoint(NW), rho, adjoint(rho)))
-            R = x[-1] ** 2 * polymul(DV, adjoint(DV), DW, adjoint(DW), chi, adjoint(chi))
+            L = polyadd(polymul(FL1, sigma, adjoint(sigma)), polymul(FL2, rho, adjoint(rho)))
+            R = x[-1] ** 2 * polymul(FR, chi, adjoint(chi))
             return _even_coeffs(polyadd(L, -R), 2 * N)
-        return _Z(pts, NV, DV, NW, DW, sigma, rho, chi) / x[-1] ** 2 - 1.0
+        return _Z_at(pts, *at_pts, sigma, rho, chi) / x[-1] ** 2 - 1.0
 
     sol = _solve(fun, x0, max_nfev)
     sigma, rho, _ = unpack(sol.x)
@@ -854,11 +865,18 @@ def _diophantine_solver(Phi, Psi):
     if rep.singular:
         raise AssumptionError(f"S(Phi, Psi) is singular (cond = {rep.cond:.2e}): the plant is "
                               "not coprime (Lemma 3.2)")
-    lu = scipy.linalg.lu_factor(sylvester(Phi, Psi))
+    lu, piv = scipy.linalg.lu_factor(sylvester(Phi, Psi))
+    # LAPACK's getrs, as scipy.linalg.lu_solve calls it, without its per-call checks (the
+    # solvers call this for every residual); a non-finite χ raises as lu_solve would
+    getrs, = scipy.linalg.get_lapack_funcs(("getrs",), (lu,))
 
     def solve(chi):
         W = np.concatenate([chi[1:n + 1] - Phi[1:], chi[n + 1:]])
-        G = scipy.linalg.lu_solve(lu, W)
+        if not np.isfinite(W).all():
+            raise ValueError("array must not contain infs or NaNs")
+        G, info = getrs(lu, piv, W)
+        if info:
+            raise ValueError(f"illegal value in {-info}th argument of getrs")
         return np.concatenate([[1.0], G[:n - 1]]), G[n - 1:]
 
     return solve
@@ -940,16 +958,18 @@ def minimax_direct(num, den, weights: Weights, x0, *, max_nfev: int = 4000,
         xi = x[t - 1:t - 1 + z]
         return theta, xi
 
+    AA, BB = polymul(A, adjoint(A)), polymul(B, adjoint(B))  # constant factors, formed once
+    A_pts, B_pts = np.polyval(A, pts), np.polyval(B, pts)
+
     def fun(x):
         theta, xi = parts(x)
         chi = polyadd(polymul(C1, theta), polymul(C2, xi))
         if equations == "coefficients":   # (3.23) coefficient by coefficient, unscaled
-            L = polyadd(polymul(A, adjoint(A), theta, adjoint(theta)),
-                        polymul(B, adjoint(B), xi, adjoint(xi)))
+            L = polyadd(polymul(AA, theta, adjoint(theta)), polymul(BB, xi, adjoint(xi)))
             return _even_coeffs(polyadd(L, -x[-1] ** 2 * polymul(chi, adjoint(chi))), 2 * (t + z - 1))
         c = np.polyval(chi, pts)
-        return (np.abs(np.polyval(A, pts) * np.polyval(theta, pts) / c) ** 2
-                + np.abs(np.polyval(B, pts) * np.polyval(xi, pts) / c) ** 2) / x[-1] ** 2 - 1.0
+        return (np.abs(A_pts * np.polyval(theta, pts) / c) ** 2
+                + np.abs(B_pts * np.polyval(xi, pts) / c) ** 2) / x[-1] ** 2 - 1.0
 
     sol = _solve(fun, x0, max_nfev)
     theta, xi = parts(sol.x)

@@ -78,11 +78,15 @@ def as_poly(p) -> np.ndarray:
     >>> np.polyval(p, [1.0, 2.0]), bool(np.polyval([0, 0, 1, -3, 2], 0.5) == np.polyval(p, 0.5))
     (array([0., 0.]), True)
     """
-    a = np.atleast_1d(np.asarray(p, dtype=float))
+    a = np.asarray(p, dtype=float)
+    if a.ndim == 0:
+        a = a.reshape(1)
     if a.ndim != 1 or a.size == 0:
         raise ValueError("a polynomial is a non-empty 1-D coefficient sequence")
-    if not np.all(np.isfinite(a)):
+    if not np.isfinite(a).all():
         raise ValueError("polynomial coefficients must be finite")
+    if a[0] != 0.0:  # the common case, without searching for the first nonzero
+        return a.copy()
     nz = np.flatnonzero(a)
     return a[nz[0]:].copy() if nz.size else np.zeros(1)
 
@@ -143,9 +147,15 @@ def polymul(*ps) -> np.ndarray:
     ...                 np.polyval(p, s) * np.polyval(q, s) * np.polyval(r, s)))
     True
     """
+    # np.convolve of the stripped factors: what np.polymul computes, without its poly1d
+    # round trip (which dominated the minimax solvers' residuals); a product whose leading
+    # coefficients vanished (a zero factor, underflow) is stripped as poly1d strips it
     out = np.ones(1)
     for p in ps:
-        out = np.polymul(out, as_poly(p))
+        if out[0] == 0.0:
+            nz = np.flatnonzero(out)
+            out = out[nz[0]:] if nz.size else np.zeros(1)
+        out = np.convolve(out, as_poly(p))
     return out
 
 

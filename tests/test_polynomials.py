@@ -63,3 +63,18 @@ def test_split_by_axis():
     sp_ = split_by_axis(polymul([1, 1], [1, 0, 17.24, 0, 0], [1, -2]))
     assert sp_.degrees == (1, 4, 1)
     assert np.allclose(sp_.zero, [1, 0, 17.24, 0, 0], atol=1e-9)
+
+
+_coef = st.floats(-1e3, 1e3, allow_nan=False, allow_infinity=False)
+
+
+@given(st.lists(st.lists(_coef, min_size=1, max_size=6), max_size=5))
+def test_polymul_is_numpy_polymul(factors):
+    """polymul (np.convolve of stripped factors) equals np.polymul bit for bit, zero factors too."""
+    expected = np.ones(1)
+    for p in factors:
+        a = np.asarray(p, float)
+        nz = np.flatnonzero(a)
+        expected = np.polymul(expected, a[nz[0]:] if nz.size else np.zeros(1))
+    got = polymul(*factors)
+    assert got.shape == np.shape(expected) and np.array_equal(got, expected)
