@@ -647,19 +647,38 @@ def find_events(loci: Loci) -> list[Event]:
 
 
 def _first_failure(xs: np.ndarray, flagged: np.ndarray, failed: Callable[[float], bool | None],
-                   what: str, floor: float) -> tuple[float, float, bool]:
+                   what: str, floor: float,
+                   quick: Callable[[float], bool] | None = None) -> tuple[float, float, bool]:
     """Certified bracket [a, b] of the first x where a property of the zeros fails.
 
     ``flagged`` are the grid indices where the float64 scan saw it fail;
     ``failed(x)`` decides it with certified zero sets (None: not decidable at
     x, e.g. Σ K_i = 1 to rounding — the midpoint is nudged).  Bisection stops
     at relative width 1e-12; the flag says whether it got there.
+
+    With ``quick`` (the float64 scan's own test at one x) the bisection is first run
+    on ``quick`` alone and its final bracket is then certified: ``failed`` must be
+    False at its left end and True at its right end.  Where every float64 decision
+    agrees with the certified one this is the bracket the certified bisection
+    returns, bit for bit (the same midpoints), for two certified zero sets instead
+    of ~30; where one does not, an end of the bracket fails that check and the
+    certified bisection runs from the start.
     """
     k = int(flagged[0])
     a = float(xs[k - 1]) if k > 0 else floor
     b = float(xs[k])
     if failed(a) is not False or failed(b) is not True:
         raise CertificationError(f"{what} scan and certified zero sets disagree")
+    if quick is not None:
+        qa, qb = a, b
+        while qb - qa > _REL * qb:
+            mid = 0.5 * (qa + qb)
+            if quick(mid):
+                qb = mid
+            else:
+                qa = mid
+        if (qa, qb) == (a, b) or (failed(qa) is False and failed(qb) is True):
+            return qa, qb, True
     while b - a > _REL * b:
         mid = 0.5 * (a + b)
         verdict = failed(mid)
@@ -675,6 +694,12 @@ def _first_failure(xs: np.ndarray, flagged: np.ndarray, failed: Callable[[float]
         else:
             a = mid
     return a, b, b - a <= _REL * b
+
+
+def _off_axis_rows(lam: np.ndarray) -> np.ndarray:
+    """Rows of float64 zero sets with a zero off the jω-axis (or not finite): the NMP scan's test."""
+    return ~np.isfinite(lam).all(axis=1) | ((lam.real > 0)
+                                            | (np.abs(lam.imag) > 1e-9 * np.abs(lam))).any(axis=1)
 
 
 def nmp_onset(beam: Beam | PlantFamily, n: int | None = None,
@@ -736,8 +761,7 @@ def nmp_onset(beam: Beam | PlantFamily, n: int | None = None,
     xs = np.linspace(0, top, grid)
     xs = xs[~fam.vanishes(xs)]  # a family may vanish identically at an end (no zeros there)
     lam = fam.approx(xs)
-    off = ~np.isfinite(lam).all(axis=1) | ((lam.real > 0) | (np.abs(lam.imag) > 1e-9 * np.abs(lam))).any(axis=1)
-    idx = np.nonzero(off)[0]
+    idx = np.nonzero(_off_axis_rows(lam))[0]
     if idx.size == 0:
         return None
 
@@ -761,7 +785,8 @@ def nmp_onset(beam: Beam | PlantFamily, n: int | None = None,
         return Event("first NMP", _fmt(0.0), "a right-half-plane zero already at x = 0 "
                      "(certified)", True)
 
-    a, b, certified = _first_failure(xs, idx, certified_nmp, "NMP onset", 0.0)
+    a, b, certified = _first_failure(xs, idx, certified_nmp, "NMP onset", 0.0,
+                                     quick=lambda x: bool(_off_axis_rows(fam.approx(np.array([x])))[0]))
     x = 0.5 * (a + b)
     how = fam.onset_mechanism(a, b)
     return Event("first NMP", _fmt(x), f"first right-half-plane zero, by {how}; certified bracket "
@@ -854,7 +879,8 @@ def interlacing_range(beam: Beam | PlantFamily, n: int | None = None,
         floor = _NODE_STEP * fam.length
     if bad[0] == 0 and not holds(floor):
         return 0.0  # not interlaced anywhere near the base
-    a, b, _ = _first_failure(xs, bad, lambda x: not holds(x), "interlacing", floor)
+    a, b, _ = _first_failure(xs, bad, lambda x: not holds(x), "interlacing", floor,
+                             quick=lambda x: not bool(ok_rows(fam.approx(np.array([x])))[0]))
     return 0.5 * (a + b)
 
 

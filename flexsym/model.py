@@ -26,7 +26,7 @@ import mpmath
 import numpy as np
 
 from . import _validate
-from .modes import Phi, _kL_cached, kL_float, mode_shape
+from .modes import Phi, _kL_cached, kL_float, mode_shape, mode_shapes
 
 if TYPE_CHECKING:  # SymPy is imported by derive_model_matrices only (the numerics start fast)
     import sympy as sp
@@ -352,11 +352,7 @@ class BeamModel:
         >>> bool(np.allclose(m.gains(0.0), 0) and np.allclose(m.gains(3.0), 2 * m.Phi * [1, -1, 1]))
         True
         """
-        xs = _validate.positions(x, self.beam.length)
-        out = np.empty(xs.shape + (self.n_modes,))
-        for i in range(1, self.n_modes + 1):
-            out[..., i - 1] = self.Phi[i - 1] * mode_shape(i, xs, self.beam.length)
-        return out
+        return self.Phi * mode_shapes(self.n_modes, x, self.beam.length)
 
     def output_matrix(self, x) -> np.ndarray:
         """C = [1, φ_1(x_j), …, φ_n(x_j)] of (3.5), one row per position in ``x``.
@@ -365,8 +361,7 @@ class BeamModel:
         """
         xs = self._positions(x)
         rows = np.ones((xs.size, self.n_modes + 1))
-        for i in range(1, self.n_modes + 1):
-            rows[:, i] = mode_shape(i, xs, self.beam.length)
+        rows[:, 1:] = mode_shapes(self.n_modes, xs, self.beam.length)
         return rows
 
     def sensor_matrix(self, positions: Sequence[float], a: Sequence[float],
@@ -386,10 +381,9 @@ class BeamModel:
             raise ValueError("sensor gains a, b must be finite")
         n = self.n_modes
         C = np.zeros((2 * xs.size, 2 * n))
-        for j in range(1, n + 1):
-            ph = mode_shape(j, xs, self.beam.length)
-            C[0::2, 2 * (j - 1)] = a * ph
-            C[1::2, 2 * (j - 1) + 1] = b * ph
+        ph = mode_shapes(n, xs, self.beam.length)   # (sensors, modes)
+        C[0::2, 0::2] = a[:, None] * ph
+        C[1::2, 1::2] = b[:, None] * ph
         return C
 
     # -- transfer function (3.7) -----------------------------------------

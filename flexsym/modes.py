@@ -60,6 +60,7 @@ __all__ = [
     "sigma",
     "Phi",
     "mode_shape",
+    "mode_shapes",
     "mode_shape_textbook",
     "mode_shape_mp",
     "mode_shape_arb",
@@ -1037,8 +1038,8 @@ def _decimal_string(n: int, e: int, digits: int) -> str:
 _SPLIT = 134217729.0  # 2^27 + 1, Veltkamp splitting constant
 
 
-def _two_prod(a: float, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Error-free product a·b = p + e (Dekker), vectorised over b."""
+def _two_prod(a, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Error-free product a·b = p + e (Dekker), elementwise (a float or an array broadcast with b)."""
     p = a * b
     ca = _SPLIT * a
     ahi = ca - (ca - a)
@@ -1093,6 +1094,66 @@ def mode_shape(i: int, x, L: float = 1.0) -> np.ndarray | float:
     if np.ndim(x) == 0:
         return float(val)
     return np.asarray(val, dtype=float)
+
+
+@functools.lru_cache(maxsize=64)
+def _kL_parts_upto(n: int) -> tuple[np.ndarray, ...]:
+    """:func:`_kL_parts` of modes 1…n as arrays, with e^{−u_hi} from ``math.exp`` as in
+    :func:`mode_shape` (numpy's exp may differ from it in the last bit)."""
+    import numpy as np
+
+    parts = np.array([_kL_parts(i) for i in range(1, n + 1)]).T
+    hi, lo, cu, su = (np.ascontiguousarray(a) for a in parts)
+    Eu = np.array([math.exp(-h) for h in hi])
+    for a in (hi, lo, cu, su, Eu):
+        a.flags.writeable = False
+    return hi, lo, cu, su, Eu
+
+
+def mode_shapes(n: int, x, L: float = 1.0) -> np.ndarray:
+    """φ_1(x), …, φ_n(x) at once: :func:`mode_shape` of every mode, bit for bit.
+
+    The same operations as :func:`mode_shape`, broadcast over the modes (every
+    operation is elementwise, so each value is the one :func:`mode_shape` returns —
+    tested); the inputs are validated once instead of once per mode.
+
+    Parameters
+    ----------
+    n : int
+        Number of modes ``>= 1``.
+    x : float or array_like
+        Positions in [0, L], shape S.
+    L : float
+        Beam length (> 0).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape S + (n,).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> bool(np.array_equal(mode_shapes(3, [0.2, 0.7]), np.stack([mode_shape(i, [0.2, 0.7])
+    ...                                                         for i in (1, 2, 3)], axis=-1)))
+    True
+    """
+    import numpy as np
+
+    n = _validate.mode_number(n, "n")
+    L = _validate.positive(L, "L")
+    xa = np.asarray(_validate.positions(x, L), dtype=float)
+    t = (xa / L)[..., None]
+    hi, lo, cu, su, Eu = _kL_parts_upto(n)
+    p, e = _two_prod(hi, t)
+    e = e + lo * t
+    cp, sp_ = np.cos(p), np.sin(p)
+    ca = cp - sp_ * e
+    sa = sp_ + cp * e
+    a = p + e
+    Ea = np.exp(-a)
+    Eau = np.exp(-(hi * (1.0 - t)) - lo * (1.0 - t))
+    return np.asarray(_stable_numeric()[0](Ea, Eu, Eau, ca, sa, cu, su), dtype=float)
 
 
 def mode_shape_textbook(i: int, x, L: float = 1.0):

@@ -150,3 +150,31 @@ def test_bad_input():
     with pytest.raises(TypeError):
         convergence_table(BEAM, 0.3, (2,), 2, engine=None)  # unknown keyword
     assert isinstance(convergence_table(BEAM, 0.0, (2,), 1), ConvergenceTable)
+
+
+@pytest.mark.parametrize("lie", [0.0, 1e-9, -1e-9])
+def test_first_failure_quick_bisection_is_checked(lie):
+    """The float64 pre-bisection of _first_failure returns the certified bisection's bracket
+    when its decisions are right, and falls back to it when one is wrong (here: shifted by
+    `lie`), so the bracket always has certified ends."""
+    from flexsym.loci import _first_failure
+
+    onset = 0.3141592653589793
+    xs = np.linspace(0.0, 1.0, 11)
+    flagged = np.nonzero(xs > onset)[0]
+    calls = []
+
+    def failed(x):
+        calls.append(x)
+        return x > onset
+
+    ref = _first_failure(xs, flagged, failed, "test", 0.0)
+    n_ref = len(calls)
+    calls.clear()
+    got = _first_failure(xs, flagged, failed, "test", 0.0, quick=lambda x: x > onset + lie)
+    a, b, ok = got
+    assert ok and failed(a) is False and failed(b) is True and b - a <= 1e-12 * b
+    if lie == 0.0:
+        assert got == ref and len(calls) - 2 < n_ref / 5   # same bracket, few certified sets
+    else:
+        assert got == ref                                    # fell back to the certified one

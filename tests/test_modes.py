@@ -399,3 +399,15 @@ def test_mode_constants_reports_progress_and_checks_arguments():
 def test_bad_input_raises_named_value_error(func, args, name):
     with pytest.raises(ValueError, match=name):
         func(*args)
+
+
+@given(st.integers(1, 60), st.floats(0.05, 50.0),
+       st.lists(st.floats(0.0, 1.0), min_size=1, max_size=8))
+def test_mode_shapes_is_mode_shape_of_every_mode(n, L, ts):
+    """mode_shapes(n, x) is mode_shape(i, x) for i = 1…n, bit for bit (the sweeps rely on it)."""
+    from flexsym.modes import mode_shapes
+
+    x = np.minimum(np.asarray(ts) * L, L)
+    ref = np.stack([mode_shape(i, x, L) for i in range(1, n + 1)], axis=-1)
+    assert np.array_equal(mode_shapes(n, x, L), ref)
+    assert np.array_equal(mode_shapes(n, float(x[0]), L), ref[0])
