@@ -301,6 +301,7 @@ def track_loci(beam: Beam | PlantFamily, n: int | None = None, points: int = 121
 
 
 _REL = 1e-12  # relative half-width of the certified brackets
+_QUICK_INFINITY = 1e-10  # |Σ K_i − 1| below which the float64 zeros decide nothing (a zero near ∞)
 
 
 def _bracket(x: float, L: float) -> tuple[float, float]:
@@ -656,13 +657,15 @@ def _first_failure(xs: np.ndarray, flagged: np.ndarray, failed: Callable[[float]
     x, e.g. Σ K_i = 1 to rounding — the midpoint is nudged).  Bisection stops
     at relative width 1e-12; the flag says whether it got there.
 
-    With ``quick`` (the float64 scan's own test at one x) the bisection is first run
-    on ``quick`` alone and its final bracket is then certified: ``failed`` must be
-    False at its left end and True at its right end.  Where every float64 decision
-    agrees with the certified one this is the bracket the certified bisection
-    returns, bit for bit (the same midpoints), for two certified zero sets instead
-    of ~30; where one does not, an end of the bracket fails that check and the
-    certified bisection runs from the start.
+    With ``quick`` (the float64 scan's own test at one x; None where float64 cannot
+    be trusted, e.g. Σ K_i ≈ 1) the bisection is first run on ``quick`` alone, up to
+    the first None or to the final width, and that bracket is then certified:
+    ``failed`` must be False at its left end and True at its right end, and the
+    certified bisection goes on from it.  Where every float64 decision agrees with
+    the certified one this is the bracket the certified bisection returns, bit for
+    bit (the same midpoints), for a few certified zero sets instead of ~35; where
+    one does not, an end of the bracket fails that check and the certified
+    bisection runs from the start.
     """
     k = int(flagged[0])
     a = float(xs[k - 1]) if k > 0 else floor
@@ -673,12 +676,15 @@ def _first_failure(xs: np.ndarray, flagged: np.ndarray, failed: Callable[[float]
         qa, qb = a, b
         while qb - qa > _REL * qb:
             mid = 0.5 * (qa + qb)
-            if quick(mid):
+            verdict = quick(mid)
+            if verdict is None:
+                break
+            if verdict:
                 qb = mid
             else:
                 qa = mid
-        if (qa, qb) == (a, b) or (failed(qa) is False and failed(qb) is True):
-            return qa, qb, True
+        if (qa, qb) != (a, b) and failed(qa) is False and failed(qb) is True:
+            a, b = qa, qb
     while b - a > _REL * b:
         mid = 0.5 * (a + b)
         verdict = failed(mid)
@@ -785,8 +791,14 @@ def nmp_onset(beam: Beam | PlantFamily, n: int | None = None,
         return Event("first NMP", _fmt(0.0), "a right-half-plane zero already at x = 0 "
                      "(certified)", True)
 
-    a, b, certified = _first_failure(xs, idx, certified_nmp, "NMP onset", 0.0,
-                                     quick=lambda x: bool(_off_axis_rows(fam.approx(np.array([x])))[0]))
+    def float_nmp(x):
+        # near Σ K_i = 1 (a zero near ∞) the float64 matrix has a 1/(1 − Σ K_i) rank-one part
+        # and its other eigenvalues are noise: no decision there
+        if abs(fam.infinity_value(x)) < _QUICK_INFINITY:
+            return None
+        return bool(_off_axis_rows(fam.approx(np.array([x])))[0])
+
+    a, b, certified = _first_failure(xs, idx, certified_nmp, "NMP onset", 0.0, quick=float_nmp)
     x = 0.5 * (a + b)
     how = fam.onset_mechanism(a, b)
     return Event("first NMP", _fmt(x), f"first right-half-plane zero, by {how}; certified bracket "
