@@ -34,8 +34,9 @@ EXPORTS: dict[str, tuple[str, ...]] = {
     "modes": (
         "ModeDerivation", "derive_modes", "zero_on_roots", "stable_mode_shape_expression",
         "derive_kL_asymptotic", "kL", "kL_arb", "kL_float", "kL_offset", "kL_asymptotic", "sigma",
-        "Phi", "mode_shape", "mode_shape_textbook", "mode_shape_mp", "mode_shape_arb",
-        "mode_shape_ball", "sigma_arb", "Phi_arb", "ModeConstants", "mode_constants",
+        "Phi", "mode_shape", "mode_shapes", "mode_shape_textbook", "mode_shape_mp",
+        "mode_shape_arb", "mode_shape_ball", "sigma_arb", "Phi_arb", "ModeConstants",
+        "mode_constants",
     ),
     "model": (
         "Beam", "BeamModel", "derive_model_matrices", "FT", "secular_basis", "secular_poly",

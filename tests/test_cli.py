@@ -224,3 +224,11 @@ def test_one_subcommands_parser_is_that_of_the_full_parser():
         assert list(one) == [name]
         assert one[name].format_help() == full[name].format_help(), name
         assert one[name].format_usage() == full[name].format_usage(), name
+
+
+def test_cli_preset_names_are_the_library_presets():
+    """The parsers list the presets by name without importing flexsym.structure: the same names."""
+    from flexsym.cli.structure import PRESET_NAMES
+    from flexsym.structure import PRESETS
+
+    assert list(PRESET_NAMES) == list(PRESETS)

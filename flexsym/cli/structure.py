@@ -25,10 +25,13 @@ MAX_DIGITS = 100
 """Largest --digits of ``flexsym structure``."""
 
 
-def _presets() -> list[str]:
-    from ..structure import PRESETS
+PRESET_NAMES = ("slewing-link", "cantilever-tip-mass", "free-free")
+"""The names of :data:`flexsym.structure.PRESETS`, in its order (tests/test_cli.py keeps the
+two equal): the parsers name them without importing flexsym.structure (start-up time)."""
 
-    return [THESIS_PRESET, *PRESETS]
+
+def _presets() -> list[str]:
+    return [THESIS_PRESET, *PRESET_NAMES]
 
 
 def structure_option(q: argparse.ArgumentParser) -> None:
