@@ -295,10 +295,11 @@ def zero_difference(lhs: sp.Expr, rhs: sp.Expr) -> bool:
 
     For polynomials, and for rational expressions whose difference expands to
     0, this is a decision procedure: ``expand`` returns the canonical sum of
-    distinct monomials.  A polynomial difference with rational coefficients is
-    expanded in the sparse ring ℚ[its symbols] instead (the same canonical sum
-    of monomials, 4–5× faster than ``sp.expand`` on the numerators of (3.8)); any
-    other expression goes to ``sp.expand``.
+    distinct monomials.  Polynomials with rational coefficients are compared in
+    the sparse ring ℚ[their symbols] instead (the same canonical sum of monomials,
+    4–5× faster than ``sp.expand`` on the numerators of (3.8)); any other pair is
+    first evaluated at one rational point (different values prove the difference
+    nonzero) and otherwise expanded.
 
     Examples
     --------
@@ -316,7 +317,28 @@ def zero_difference(lhs: sp.Expr, rhs: sp.Expr) -> bool:
             return ring.from_expr(lhs) == ring.from_expr(rhs)
         except (ValueError, sp.PolynomialError, sp.polys.polyerrors.CoercionFailed):
             pass  # not a polynomial (1/λ), or a float or algebraic number among the coefficients
+        if _differ_at_a_point(lhs, rhs, gens):
+            return False
     return bool(sp.expand(lhs - rhs) == 0)
+
+
+def _differ_at_a_point(lhs: sp.Expr, rhs: sp.Expr, gens) -> bool:
+    """True if lhs ≠ rhs at one fixed rational point (exact arithmetic): then lhs − rhs ≢ 0.
+
+    A proof of *non*-identity, cheap next to expanding (the wrong variants of
+    :func:`flexsym.claims.ch3_zeros.prove_wrong_identities` are refuted here).  False
+    means nothing (the point may be a root of a nonzero difference, or a pole): the
+    caller then decides by expansion.  The point has positive rational coordinates
+    (distinct, so assumptions such as ``positive=True`` hold there).
+    """
+    point = {g: sp.Rational(2 * k + 3, k + 2) for k, g in enumerate(gens)}
+    try:
+        a, b = lhs.xreplace(point), rhs.xreplace(point)
+    except (ZeroDivisionError, ValueError, TypeError):
+        return False
+    if not (a.is_Rational and b.is_Rational):  # a pole (zoo, nan) or a non-rational value
+        return False
+    return a != b
 
 
 IDENTITIES: dict[str, str] = {
