@@ -617,7 +617,8 @@ def derive_kL_asymptotic(order: int = 4) -> tuple[sp.Expr, sp.Symbol, sp.Symbol]
 
     With q = e^{-x0} and s = (−1)^{i+1}, ε = k_i L − x0 solves
     sin ε = s sech(x0 + ε) = 2 s q e^{-ε} / (1 + q² e^{-2ε}); SymPy inverts this
-    as a power series in q by fixed-point iteration,
+    as a power series in q by fixed-point iteration (exact truncated series in
+    its ring-series arithmetic, s² = 1 imposed), and checks the residual,
 
     ε = 2 s q − 4 q² + … ,
 
@@ -631,22 +632,41 @@ def derive_kL_asymptotic(order: int = 4) -> tuple[sp.Expr, sp.Symbol, sp.Symbol]
     q, s : sympy.Symbol
     """
     import sympy as sp
+    from sympy.polys.ring_series import (rs_asin, rs_exp, rs_mul, rs_series_inversion, rs_sin,
+                                         rs_trunc)
 
-    q, s, e = sp.symbols("q s epsilon")
-    rhs = 2 * s * q * sp.exp(-e) / (1 + q**2 * sp.exp(-2 * e))
-    eps = sp.Integer(0)
-    for _ in range(order + 1):
-        eps = sp.series(sp.asin(rhs.subs(e, eps)), q, 0, order + 1).removeO()
-        eps = sp.expand(eps).subs(s**2, 1).subs(s**3, s).subs(s**4, 1)
-        eps = sp.expand(eps.replace(lambda t: t.is_Pow and t.base == s,
-                                    lambda t: s ** (t.exp % 2)))
+    # exact truncated power series in q over ℚ[s] (SymPy's ring series: the same truncations
+    # as sp.series of the expressions, without building them), with s² = 1 imposed after
+    # every step
+    R, qr, sr = sp.ring("q, s", sp.QQ)
+    prec = order + 1
+
+    def odd_s(p):
+        return R.from_dict({m: c for m, c in _merge_s_terms(p.terms()) if c})
+
+    def rhs(e):  # 2 s q e^{-ε} / (1 + q² e^{-2ε}) = s·sech(x0 + ε), truncated
+        E = rs_exp(-e, qr, prec)
+        den = 1 + rs_mul(qr**2, rs_mul(E, E, qr, prec), qr, prec)
+        return rs_mul(rs_mul(2 * sr * qr, E, qr, prec), rs_series_inversion(den, qr, prec), qr, prec)
+
+    eps = R.zero
+    for _ in range(order + 1):  # fixed-point iteration ε ← asin(s·sech(x0 + ε))
+        eps = odd_s(rs_asin(rhs(eps), qr, prec))
     # verify: residual of the defining equation is O(q^{order+1})
-    resid = sp.series(sp.sin(eps) - rhs.subs(e, eps), q, 0, order + 1).removeO()
-    resid = sp.expand(sp.expand(resid).replace(lambda t: t.is_Pow and t.base == s,
-                                               lambda t: s ** (t.exp % 2)))
-    if sp.simplify(resid) != 0:  # pragma: no cover
+    resid = odd_s(rs_trunc(rs_sin(eps, qr, prec) - rhs(eps), qr, prec))
+    if resid != 0:  # pragma: no cover
         raise RuntimeError("asymptotic series does not satisfy the equation")
-    return sp.expand(eps), q, s
+    q, s = sp.symbols("q s")
+    return sp.expand(eps.as_expr(q, s)), q, s
+
+
+def _merge_s_terms(terms):
+    """(monomial, coefficient) pairs with the exponent of s reduced mod 2, equal monomials summed."""
+    out: dict = {}
+    for (a, b), c in terms:
+        key = (a, b % 2)
+        out[key] = out.get(key, 0) + c
+    return out.items()
 
 
 def kL_asymptotic(i: int, order: int = 4) -> mpmath.mpf:
