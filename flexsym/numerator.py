@@ -312,14 +312,34 @@ def zero_difference(lhs: sp.Expr, rhs: sp.Expr) -> bool:
     lhs, rhs = sp.sympify(lhs), sp.sympify(rhs)
     gens = sorted(lhs.free_symbols | rhs.free_symbols, key=sp.default_sort_key)
     if gens:
-        try:
-            ring = sp.ring(gens, sp.QQ)[0]
-            return ring.from_expr(lhs) == ring.from_expr(rhs)
-        except (ValueError, sp.PolynomialError, sp.polys.polyerrors.CoercionFailed):
-            pass  # not a polynomial (1/λ), or a float or algebraic number among the coefficients
+        ring = _ring_over_q(tuple(gens))
+        a = _in_ring(ring, lhs)
+        b = _in_ring(ring, rhs) if a is not None else None
+        if b is not None:
+            return a == b
+        # not a polynomial (1/λ), or a float or algebraic number among the coefficients
         if _differ_at_a_point(lhs, rhs, gens):
             return False
     return bool(sp.expand(lhs - rhs) == 0)
+
+
+@functools.lru_cache(maxsize=256)
+def _ring_over_q(gens: tuple):
+    """The sparse polynomial ring ℚ[gens] (cached: the proofs compare many pairs in one ring)."""
+    return sp.ring(gens, sp.QQ)[0]
+
+
+@functools.lru_cache(maxsize=1024)
+def _in_ring(ring, expr: sp.Expr):
+    """``expr`` as an element of ``ring``, or None if it is not one of its polynomials.
+
+    Cached by the (immutable) expression: a derived numerator is compared with several
+    targets, and converting it is most of the cost of a comparison.
+    """
+    try:
+        return ring.from_expr(expr)
+    except (ValueError, sp.PolynomialError, sp.polys.polyerrors.CoercionFailed):
+        return None
 
 
 def _differ_at_a_point(lhs: sp.Expr, rhs: sp.Expr, gens) -> bool:
