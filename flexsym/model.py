@@ -219,9 +219,12 @@ def derive_model_matrices(n: int) -> dict:
     V = integrate(V_density)
     theta = [z] + q
     dtheta = [th.diff(t) for th in theta]
-    Msym = sp.Matrix(n + 1, n + 1, lambda a, b: sp.diff(T, dtheta[a], dtheta[b])) / (rho * L)
+    # Hessians, the first derivatives formed once per row (diff(E, a, b) = diff(diff(E, a), b))
+    dT = [sp.diff(T, d) for d in dtheta]
+    dV = [sp.diff(V, th) for th in theta]
+    Msym = sp.Matrix(n + 1, n + 1, lambda a, b: sp.diff(dT[a], dtheta[b])) / (rho * L)
     w = sp.symbols(f"omega1:{n + 1}", positive=True)
-    Ksym = sp.Matrix(n + 1, n + 1, lambda a, b: sp.diff(V, theta[a], theta[b])) / (rho * L)
+    Ksym = sp.Matrix(n + 1, n + 1, lambda a, b: sp.diff(dV[a], theta[b])) / (rho * L)
     Ksym = Ksym.subs({k[i] ** 4: w[i] ** 2 * rho / EI for i in range(n)})
     # generalised forces: coefficients of the virtual displacements in δW (2.8)
     f = sp.Symbol("f")
