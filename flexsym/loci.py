@@ -891,8 +891,13 @@ def interlacing_range(beam: Beam | PlantFamily, n: int | None = None,
         floor = _NODE_STEP * fam.length
     if bad[0] == 0 and not holds(floor):
         return 0.0  # not interlaced anywhere near the base
+    def float_fails(x):
+        if abs(fam.infinity_value(x)) < _QUICK_INFINITY:  # a zero near ∞: float64 decides nothing
+            return None
+        return not bool(ok_rows(fam.approx(np.array([x])))[0])
+
     a, b, _ = _first_failure(xs, bad, lambda x: not holds(x), "interlacing", floor,
-                             quick=lambda x: not bool(ok_rows(fam.approx(np.array([x])))[0]))
+                             quick=float_fails)
     return 0.5 * (a + b)
 
 
