@@ -258,19 +258,17 @@ class Job:
 
 
 EXPECTED_SECONDS: dict[str, float] = {
-    "ch3.ex3.2.convergence": 61, "ch3.table3.2.tau1.6": 38, "ch3.nmp_trend": 44, "ch3.eq3.8": 30,
-    "ch3.minimax.mixsyn": 14, "ch3.leadlag.lead_unstable": 6, "ch2.eq2.17": 5,
-    "ch3.leadlag.design_procedure": 5, "ch3.table3.4": 5, "ch3.table3.3.statespace.fit": 5,
-    "ch3.thm3.1.part2": 5, "ch2.eq2.18": 4, "prose.minimax_orders": 4, "ch3.table3.6.nominal": 3,
-    "ch4.thm4.1": 3, "ch2.spillover.eq2.32": 3, "ch3.exact.poles": 3, "ch3.table3.2.tau0.5": 2,
-    "ch4.example4.2.optimum": 2, "ch3.thm3.1.part3": 2, "ch4.thm4.2": 2, "ch2.hamilton.pde": 2,
-    "ch2.hamilton.bc": 2, "ch3.thm3.1.part1": 2, "ch2.k_asymptotic": 2, "ch3.ex3.5.kstable": 1,
-    "ch2.beam_3ft": 1,
+    "ch3.nmp_trend": 25, "ch3.eq3.8": 19, "ch3.table3.2.tau1.6": 17, "ch3.ex3.2.convergence": 13,
+    "ch3.minimax.mixsyn": 7, "robust.table3.3.statespace": 6, "ch3.table3.3.statespace.fit": 6,
+    "robust.table3.3.minimax": 4, "ch4.example4.2.optimum": 4, "ch3.exact.poles": 3,
+    "ch3.leadlag.design_procedure": 3, "ch3.leadlag.lead_unstable": 3, "robust.table3.6": 3,
+    "robust.table4.2": 3, "robust.table3.2.tau0.5": 3, "ch2.hamilton.pde": 2, "ch4.thm4.2": 2,
+    "ch3.thm3.1.part2": 2, "ch3.table3.6.nominal": 2, "ch2.hamilton.bc": 2, "ch4.thm4.1": 2,
 }
-"""Expected seconds of the slower claims on the quiet 2-core machine, for ordering only.
+"""Expected seconds of the slower claims on the 2-core machine, for ordering only.
 
-The first four are those of issue 16; the others a loaded full run's, scaled by the ratio
-of the slowest claim's times.
+Wall seconds per claim of a full ``flexsym reproduce`` (2 workers, derivations and
+notebooks beside them) on 2026-12-15, rounded.
 
 :func:`run_all` starts the costliest tasks first; a claim not listed here counts
 1 s.  ``flexsym reproduce`` overrides these with the timings of the

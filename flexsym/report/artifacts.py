@@ -61,15 +61,17 @@ def project_root() -> Path | None:
 
 
 EXPECTED_SECONDS: dict[str, float] = {
-    "derivations/ch2_configurations": 15.0, "derivations/ch2_hamilton_beam": 10.0,
-    "derivations/ch2_modes": 10.0, "derivations/ch3_departure_angles": 10.0,
-    "derivations/ch3_exact_pde": 15.0, "derivations/ch3_numerator_an": 15.0,
-    "derivations/ch4_placement": 10.0,
-    "notebooks/ch2_beam_model": 15.0, "notebooks/ch2_spillover": 15.0,
-    "notebooks/ch3_leadlag": 15.0, "notebooks/ch3_minimax": 30.0,
-    "notebooks/ch3_zero_loci": 15.0, "notebooks/ch4_sensor_placement": 15.0,
+    "derivations/ch2_configurations": 4.0, "derivations/ch2_hamilton_beam": 3.0,
+    "derivations/ch2_modes": 3.0, "derivations/ch3_departure_angles": 1.0,
+    "derivations/ch3_exact_pde": 9.0, "derivations/ch3_numerator_an": 6.0,
+    "derivations/ch4_placement": 2.0,
+    "notebooks/ch2_beam_model": 13.0, "notebooks/ch2_spillover": 4.0,
+    "notebooks/ch3_leadlag": 4.0, "notebooks/ch3_minimax": 16.0,
+    "notebooks/ch3_zero_loci": 11.0, "notebooks/ch4_sensor_placement": 6.0,
+    "notebooks/robustness": 7.0, "notebooks/structures": 7.0,
 }
-"""Expected seconds of each derivation and notebook (a full run on the 2-core machine).
+"""Expected seconds of each derivation and notebook (each run alone on the 2-core machine,
+2026-12-15).
 
 Used only to order the work of ``flexsym reproduce`` (costliest first); an entry not
 listed counts 10 s.
