@@ -365,3 +365,22 @@ def test_all_names_exist():
     # the module's doctests run in tests/test_doctests.py
     for name in numerator_module.__all__:
         assert hasattr(numerator_module, name)
+
+
+def test_zero_difference_paths_agree_with_expand():
+    """zero_difference's three routes (ring, point refutation, expand) give sp.expand's answer,
+    including a rational difference that vanishes at the refutation point but not identically."""
+    from flexsym.numerator import _differ_at_a_point, zero_difference
+
+    lam, w = sp.symbols("lambda omega", positive=True)
+    t = sp.Rational(3, 2)  # the refutation point's first coordinate (λ sorts first)
+    cases = [
+        ((lam + w**2) ** 3, sp.expand((lam + w**2) ** 3)),          # polynomial identity: ring
+        ((lam + w**2) ** 3, sp.expand((lam - w**2) ** 3)),          # polynomial, not equal
+        (lam**2 * (1 + w**2 / lam) ** 2, (lam + w**2) ** 2),        # rational identity: expand
+        (1 / lam + w, 1 / lam - w),                                  # refuted at the point
+        ((lam - t) / lam, sp.Integer(0)),                            # zero at the point only
+    ]
+    for lhs, rhs in cases:
+        assert zero_difference(lhs, rhs) == (sp.expand(lhs - rhs) == 0), (lhs, rhs)
+    assert not _differ_at_a_point((lam - t) / lam, sp.Integer(0), [lam, w])
