@@ -26,7 +26,7 @@ import mpmath
 import numpy as np
 
 from . import _validate
-from .modes import Phi, _kL_cached, kL_float, mode_shape, mode_shapes
+from .modes import Phi, _kL_cached, kL_float, mode_shapes
 
 if TYPE_CHECKING:  # SymPy is imported by derive_model_matrices only (the numerics start fast)
     import sympy as sp

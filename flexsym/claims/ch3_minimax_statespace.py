@@ -166,11 +166,16 @@ def _refit_low(x, printed):
     return float(np.max(np.abs(r.fun))), closed_loop_poles(r.x, scale=0.7)
 
 
+STATESPACE_GROUP = "Table 3.3 state-space reconstruction"
+"""The claims that use :func:`fit_statespace_design` (cached per process) form one task of
+the reproduce pool, so the fit (~5 s) runs once: this one and two of chapter ROBUST."""
+
+
 @claim("ch3.table3.3.statespace.fit", chapter=CH, source="§3.2.4, Example 3.3, Table 3.3 (state-space column)",
        statement="A state-feedback + observer design on P_4, applied to the 12th-order model with all frequencies "
                  "lowered by 30 %, has the closed-loop poles −.508, −9.66, −.36 ± j.55, +.36 ± j1.76, "
                  "−3.84 ± j4.26, +.08 ± j15.88, +.06 ± j38.47, +.02 ± j71.8, +.01 ± j118.4; only the minimax "
-                 "design remains stable")
+                 "design remains stable", group=STATESPACE_GROUP)
 def check_table33_statespace_fit(ctx):
     printed = _printed_table33()
     sols = fit_statespace_design()

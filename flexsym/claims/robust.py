@@ -39,6 +39,7 @@ from ..robust import loop_family, observer_family, stability_intervals
 from ..spillover import closed_loop_matrix
 from ..thesis import beam_3ft
 from ..thesis.printed import EXAMPLE_3_5_H, EXAMPLE_3_5_X, EXAMPLE_4_2, TABLE_3_2
+from .ch3_minimax_statespace import STATESPACE_GROUP
 from . import Outcome, Verdict, claim
 from .compare import verdict
 
@@ -389,7 +390,7 @@ def check_table33_minimax(ctx):
        statement="(beyond the text) The state-feedback observer design of Table 3.3 (as "
                  "reconstructed by ch3.table3.3.statespace.fit) is stable at f = 1 and unstable "
                  "at the tested f = 0.7; its certified stable interval of f",
-       group="robust Table 3.3 state-space design")
+       group=STATESPACE_GROUP)
 def check_table33_statespace(ctx):
     keys = ("3.3-statespace",)
     res, text, figs = _analyse(ctx, keys, "table3_3_statespace",
@@ -464,7 +465,7 @@ def _ranking(better, others) -> tuple[bool | None, list[str]]:
                  "better robustness than state-variable optimal controllers' over the whole "
                  "f axis: the certified stable interval around f = 1 of each printed minimax "
                  "compensator of Example 3.3 contains that of the state-space design",
-       group="robust Table 3.3 state-space design")
+       group=STATESPACE_GROUP)
 def check_table33_ranking(ctx):
     better = ("3.2-1.6-printed", "3.2-0.5-printed")
     ok, rows = _ranking(better, ("3.3-statespace",))
