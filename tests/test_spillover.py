@@ -120,6 +120,8 @@ def _base(par):
 @given(base_designs, st.floats(0.01, 0.9), st.floats(1.1, 10))
 @example(_base(THM21_CEX), 0.5, 2.0)
 @example(_base(EQ246_CEX), 0.5, 2.0)
+@example({"zeta": 0.001, "x1": 0.01, "x2": 1.8237444887814727, "c": 1.0001,
+          "o": 9.548179293244903}, 0.5, 2.0)  # abscissa −9.8e-15 at ε_crit itself (rounding)
 def test_sufficient_conditions_are_sound(base, below, above):
     """Below its threshold each test certifies, and then (2.32) is stable; above, it does not.
 
@@ -142,8 +144,13 @@ def test_sufficient_conditions_are_sound(base, below, above):
         assert not cert[key], (key, above, th)
     if np.isfinite(th["crit"]):  # at the critical scale (2.32) is unstable: nothing may certify
         event("unstable at ε_crit")
+        # crit is the right end of a bisection to 1e-10 relative, unstable in
+        # spillover_thresholds' own construction A1 + ε·A2; the matrix formed from the scaled
+        # C_r rounds differently (−9.8e-15 at ε_crit was seen), so instability is asserted
+        # just beyond the bracket, where the abscissa is far above rounding
         pc = _scaled(p, th["crit"])
-        assert spectral_abscissa(augmented_matrix(pc, K, L)) >= 0, th
+        beyond = _scaled(p, th["crit"] * (1 + 1e-6))
+        assert spectral_abscissa(augmented_matrix(beyond, K, L)) > 0, th
         cert = _assert_sound(pc, K, L)
         assert not any(cert[key] for key in SOUND_TESTS), (cert, th)
 
