@@ -1099,18 +1099,8 @@ def mode_shape(i: int, x, L: float = 1.0) -> np.ndarray | float:
     i = _validate.mode_number(i)
     L = _validate.positive(L, "L")
     xa = _validate.positions(x, L)
-    t = xa / L
     hi, lo, cu, su = _kL_parts(i)
-    p, e = _two_prod(hi, t)
-    e = e + lo * t  # a = p + e, |e| <~ ulp(p)
-    cp, sp_ = np.cos(p), np.sin(p)
-    ca = cp - sp_ * e
-    sa = sp_ + cp * e
-    a = p + e
-    Ea = np.exp(-a)
-    Eu = math.exp(-hi)
-    Eau = np.exp(-(hi * (1.0 - t)) - lo * (1.0 - t))
-    val = _stable_numeric()[0](Ea, Eu, Eau, ca, sa, cu, su)
+    val = _phi_float(xa / L, hi, lo, cu, su, math.exp(-hi))
     if np.ndim(x) == 0:
         return float(val)
     return np.asarray(val, dtype=float)
@@ -1163,17 +1153,27 @@ def mode_shapes(n: int, x, L: float = 1.0) -> np.ndarray:
     n = _validate.mode_number(n, "n")
     L = _validate.positive(L, "L")
     xa = np.asarray(_validate.positions(x, L), dtype=float)
-    t = (xa / L)[..., None]
-    hi, lo, cu, su, Eu = _kL_parts_upto(n)
+    return np.asarray(_phi_float((xa / L)[..., None], *_kL_parts_upto(n)), dtype=float)
+
+
+def _phi_float(t, hi, lo, cu, su, Eu):
+    """The bounded form of φ at t = x/L from the mode constants (:func:`_kL_parts`, Eu = e^{−u_hi}).
+
+    The one float64 evaluation behind :func:`mode_shape` (scalar constants) and
+    :func:`mode_shapes` (constants as arrays, broadcast against t): the argument
+    a = k_i x is the double-double (u_hi + u_lo)·t, so cos a and sin a are accurate
+    even for a ~ 10⁴.
+    """
+    import numpy as np
+
     p, e = _two_prod(hi, t)
-    e = e + lo * t
+    e = e + lo * t  # a = p + e, |e| <~ ulp(p)
     cp, sp_ = np.cos(p), np.sin(p)
     ca = cp - sp_ * e
     sa = sp_ + cp * e
-    a = p + e
-    Ea = np.exp(-a)
+    Ea = np.exp(-(p + e))
     Eau = np.exp(-(hi * (1.0 - t)) - lo * (1.0 - t))
-    return np.asarray(_stable_numeric()[0](Ea, Eu, Eau, ca, sa, cu, su), dtype=float)
+    return _stable_numeric()[0](Ea, Eu, Eau, ca, sa, cu, su)
 
 
 def mode_shape_textbook(i: int, x, L: float = 1.0):
