@@ -702,6 +702,20 @@ def _first_failure(xs: np.ndarray, flagged: np.ndarray, failed: Callable[[float]
     return a, b, b - a <= _REL * b
 
 
+def _float_test(fam: PlantFamily, fails_rows: Callable[[np.ndarray], np.ndarray]):
+    """The ``quick`` test of :func:`_first_failure`: ``fails_rows`` on the float64 zeros at x.
+
+    None (no decision) where |Σ K_i − 1| < 1e-10: near a zero at ∞ the float64 matrix has a
+    1/(1 − Σ K_i) rank-one part and its other eigenvalues are noise.
+    """
+    def quick(x: float) -> bool | None:
+        if abs(fam.infinity_value(x)) < _QUICK_INFINITY:
+            return None
+        return bool(fails_rows(fam.approx(np.array([x])))[0])
+
+    return quick
+
+
 def _off_axis_rows(lam: np.ndarray) -> np.ndarray:
     """Rows of float64 zero sets with a zero off the jω-axis (or not finite): the NMP scan's test."""
     return ~np.isfinite(lam).all(axis=1) | ((lam.real > 0)
@@ -791,14 +805,8 @@ def nmp_onset(beam: Beam | PlantFamily, n: int | None = None,
         return Event("first NMP", _fmt(0.0), "a right-half-plane zero already at x = 0 "
                      "(certified)", True)
 
-    def float_nmp(x):
-        # near Σ K_i = 1 (a zero near ∞) the float64 matrix has a 1/(1 − Σ K_i) rank-one part
-        # and its other eigenvalues are noise: no decision there
-        if abs(fam.infinity_value(x)) < _QUICK_INFINITY:
-            return None
-        return bool(_off_axis_rows(fam.approx(np.array([x])))[0])
-
-    a, b, certified = _first_failure(xs, idx, certified_nmp, "NMP onset", 0.0, quick=float_nmp)
+    a, b, certified = _first_failure(xs, idx, certified_nmp, "NMP onset", 0.0,
+                                     quick=_float_test(fam, _off_axis_rows))
     x = 0.5 * (a + b)
     how = fam.onset_mechanism(a, b)
     return Event("first NMP", _fmt(x), f"first right-half-plane zero, by {how}; certified bracket "
@@ -891,13 +899,8 @@ def interlacing_range(beam: Beam | PlantFamily, n: int | None = None,
         floor = _NODE_STEP * fam.length
     if bad[0] == 0 and not holds(floor):
         return 0.0  # not interlaced anywhere near the base
-    def float_fails(x):
-        if abs(fam.infinity_value(x)) < _QUICK_INFINITY:  # a zero near ∞: float64 decides nothing
-            return None
-        return not bool(ok_rows(fam.approx(np.array([x])))[0])
-
     a, b, _ = _first_failure(xs, bad, lambda x: not holds(x), "interlacing", floor,
-                             quick=float_fails)
+                             quick=_float_test(fam, lambda lam: ~ok_rows(lam)))
     return 0.5 * (a + b)
 
 
