@@ -649,7 +649,9 @@ def find_events(loci: Loci) -> list[Event]:
 
 def _first_failure(xs: np.ndarray, flagged: np.ndarray, failed: Callable[[float], bool | None],
                    what: str, floor: float,
-                   quick: Callable[[float], bool] | None = None) -> tuple[float, float, bool]:
+                   quick: Callable[[float], bool] | None = None,
+                   near: Callable[[float, float, float], bool | None] | None = None
+                   ) -> tuple[float, float, bool]:
     """Certified bracket [a, b] of the first x where a property of the zeros fails.
 
     ``flagged`` are the grid indices where the float64 scan saw it fail;
@@ -666,6 +668,10 @@ def _first_failure(xs: np.ndarray, flagged: np.ndarray, failed: Callable[[float]
     bit (the same midpoints), for a few certified zero sets instead of ~35; where
     one does not, an end of the bracket fails that check and the certified
     bisection runs from the start.
+
+    ``near(mid, qa, qb)`` decides the midpoints where ``quick`` cannot (see
+    :func:`_infinity_test`), with the bracket [qa, qb] of the pre-bisection; its
+    decisions are checked in the same way, by the certified ends.
     """
     k = int(flagged[0])
     a = float(xs[k - 1]) if k > 0 else floor
@@ -677,6 +683,8 @@ def _first_failure(xs: np.ndarray, flagged: np.ndarray, failed: Callable[[float]
         while qb - qa > _REL * qb:
             mid = 0.5 * (qa + qb)
             verdict = quick(mid)
+            if verdict is None and near is not None:
+                verdict = near(mid, qa, qb)
             if verdict is None:
                 break
             if verdict:
@@ -714,6 +722,35 @@ def _float_test(fam: PlantFamily, fails_rows: Callable[[np.ndarray], np.ndarray]
         return bool(fails_rows(fam.approx(np.array([x])))[0])
 
     return quick
+
+
+def _infinity_test(fam: PlantFamily):
+    """The ``near`` test of :func:`_first_failure` for a property that fails by a zero through ∞.
+
+    Where |Σ K_i − 1| < 1e-10 the float64 zeros decide nothing, but inside a bracket
+    [qa, qb] over which that one zero passes through ∞ (the certified sign of
+    :meth:`~flexsym.family.PlantFamily.infinity_ball` differs at qa and qb) the
+    property fails at x exactly when that sign at x is the sign at qb: the other zeros
+    stay where they were.  One ball of the gains per point instead of a certified zero
+    set; None (no decision) where a sign is not certain or the ends' signs agree (then
+    the zero does not pass through ∞ in the bracket).
+    """
+    signs: dict[float, int | None] = {}
+
+    def sign(x: float) -> int | None:
+        if x not in signs:
+            ball = fam.infinity_ball(x)
+            signs[x] = 1 if ball > 0 else -1 if ball < 0 else None
+        return signs[x]
+
+    def near(x: float, qa: float, qb: float) -> bool | None:
+        sa, sb = sign(qa), sign(qb)
+        if sa is None or sb is None or sa == sb:
+            return None
+        s = sign(x)
+        return None if s is None else s == sb
+
+    return near
 
 
 def _off_axis_rows(lam: np.ndarray) -> np.ndarray:
@@ -806,7 +843,8 @@ def nmp_onset(beam: Beam | PlantFamily, n: int | None = None,
                      "(certified)", True)
 
     a, b, certified = _first_failure(xs, idx, certified_nmp, "NMP onset", 0.0,
-                                     quick=_float_test(fam, _off_axis_rows))
+                                     quick=_float_test(fam, _off_axis_rows),
+                                     near=_infinity_test(fam))
     x = 0.5 * (a + b)
     how = fam.onset_mechanism(a, b)
     return Event("first NMP", _fmt(x), f"first right-half-plane zero, by {how}; certified bracket "

@@ -260,6 +260,17 @@ def approximate_roots(omega2: np.ndarray, K: np.ndarray, newton_steps: int = 0, 
     -------
     (..., n) complex array, λ values (sorted by ``|λ|``).  Where 1 − ΣK_i = 0 to
     rounding the matrix is infinite and the row is NaN.
+
+    Notes
+    -----
+    Near a zero at infinity (0 < |c| ≤ 1e-10 Σ|K_i|) the rank-one part w(Kw)ᵀ/c
+    dominates the matrix and the eigensolver's error ε‖A‖ swamps every zero but
+    the largest (at c = −3.4e-13 the next one is off by 2e-6 relative, too far
+    for the certificate's Newton steps).  There the other n − 1 zeros are taken
+    from the bordered pencil [[Ω², w], [(Kw)ᵀ, −c]] − μ[[I, 0], [0, 0]] (the
+    secular equation without the division by c: entries O(1), a QZ backward
+    error of O(ε)), the largest one from the matrix as before.  Rows with larger
+    |c| are unchanged (bit for bit).
     """
     omega2 = np.asarray(omega2, dtype=float)
     K = np.asarray(K, dtype=float)
@@ -283,9 +294,43 @@ def approximate_roots(omega2: np.ndarray, K: np.ndarray, newton_steps: int = 0, 
             # secular function is degenerate there (e.g. K_i = 0 at a node) and is refused
             ok = np.isfinite(step) & (np.abs(step) < 1e-6 * np.abs(lam))
             lam = np.where(ok, lam - step, lam)
+    near = ~bad & (np.abs(c) <= _NEAR_INFINITY * np.abs(K).sum(axis=-1)) & (c != 0)
+    for row in zip(*np.nonzero(near)):
+        lam[row] = _bordered_roots(omega2, K[row], float(c[row]), lam[row])
     lam[bad] = np.nan
     order = np.argsort(np.abs(lam), axis=-1)
     return np.take_along_axis(lam, order, axis=-1)
+
+
+_NEAR_INFINITY = 1e-10
+"""|c|/Σ|K_i| below which :func:`approximate_roots` takes the smaller zeros from the
+bordered pencil (a zero near ∞)."""
+
+
+def _bordered_roots(omega2, K, c, lam):
+    """The zeros of c + Σ K_i ω_i²/(λ + ω_i²) for a small c (see :func:`approximate_roots`).
+
+    ``lam`` are the matrix's eigenvalues (λ values): its largest one is kept, the
+    n − 1 others are the pencil's n − 1 smallest (its two largest are that zero and
+    the infinite eigenvalue of the singular right-hand matrix).
+    """
+    import scipy.linalg
+
+    n = omega2.size
+    w = np.sqrt(omega2)
+    A = np.zeros((n + 1, n + 1))
+    A[:n, :n] = np.diag(omega2)
+    A[:n, n] = w
+    A[n, :n] = K * w
+    A[n, n] = -c
+    B = np.zeros((n + 1, n + 1))
+    B[:n, :n] = np.eye(n)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        mu = scipy.linalg.eigvals(A, B)
+    mu = mu[np.argsort(np.where(np.isfinite(mu), np.abs(mu), np.inf))][:n - 1]
+    big = lam[np.argmax(np.abs(lam))]
+    out = np.concatenate([-mu.astype(complex), [big]])
+    return out if np.isfinite(out).all() else lam
 
 
 # ---------------------------------------------------------------------------

@@ -178,3 +178,34 @@ def test_first_failure_quick_bisection_is_checked(lie):
         assert got == ref and len(calls) - 2 < n_ref / 5   # same bracket, few certified sets
     else:
         assert got == ref                                    # fell back to the certified one
+
+
+@pytest.mark.parametrize("n", [15, 46])
+def test_nmp_onset_near_infinity_prebisection_is_the_certified_bracket(n, monkeypatch):
+    """The onset through ∞ is bisected on the certified sign of Σ K_i − 1 where the float64
+    zeros decide nothing; the bracket is the certified bisection's bit for bit, from 4
+    certified zero sets (the scan's two ends and the bracket's) instead of ~35."""
+    import flexsym.loci as loci_mod
+    import flexsym.zeros as zeros_mod
+
+    calls = []
+    real_zeros = zeros_mod.zeros
+
+    def counted(*args, **kwargs):
+        calls.append(args)
+        return real_zeros(*args, **kwargs)
+
+    monkeypatch.setattr(zeros_mod, "zeros", counted)
+    fast = loci_mod.nmp_onset(BEAM, n, grid=1201)
+    n_fast = len(calls)
+    plain = loci_mod._first_failure
+
+    def certified_only(xs, flagged, failed, what, floor, quick=None, near=None):
+        return plain(xs, flagged, failed, what, floor)
+
+    monkeypatch.setattr(loci_mod, "_first_failure", certified_only)
+    calls.clear()
+    ref = loci_mod.nmp_onset(BEAM, n, grid=1201)
+    assert "through ∞" in fast.detail and fast.certified
+    assert (fast.xf, fast.detail) == (ref.xf, ref.detail)
+    assert n_fast == 4 < len(calls)

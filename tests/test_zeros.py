@@ -162,3 +162,45 @@ def test_gain_sum_float_and_ball_agree():
 def test_bad_input(args, name):
     with pytest.raises(ValueError, match=name):
         zeros(*args)
+
+
+@pytest.mark.parametrize("n, x", [(15, 0.170828525696758), (27, 0.0949290213928632)])
+def test_approximate_roots_near_a_zero_at_infinity(n, x):
+    """Within 1e-12 of Σ K_i = 1 (here c = 1 − Σ K_i ~ 1e-13, the onset of a non-minimum-phase
+    zero through ∞) the n − 1 smaller float64 zeros are still within a backward-stable
+    eigensolver's error, 100 ε ω_n², of mpmath's 60-digit roots: they come from the
+    bordered pencil, which the rank-one matrix's eigenvalues (off by ~1e-6 relative
+    there) are not, and the certificate succeeds at 128 bits.  The largest zero, ≈ −Σ K_i ω_i²/c, inherits the relative error ε/|c| of c
+    rounded to float64 (~1e-3 here, for the certificate's Newton steps to remove)."""
+    m = BeamModel(BEAM, n)
+    K = m.gains(x)
+    c = 1.0 - K.sum()
+    assert 0 < abs(c) < 1e-11
+    roots = sorted((complex(r) for r in _mp_roots(BEAM, n, x)), key=abs)
+    got = approximate_roots(m.omega**2, K[None, :])[0]
+    eps = np.finfo(float).eps
+    bound = 100 * eps * m.omega[-1] ** 2
+    err = max(abs(g - r) for g, r in zip(got[:-1], roots[:-1]))
+    w = np.sqrt(m.omega**2)
+    A = np.diag(m.omega**2) + np.outer(w, K * w) / c          # the plain matrix, for contrast
+    plain = sorted(-np.linalg.eigvals(A).astype(complex), key=abs)
+    err_plain = max(abs(g - r) for g, r in zip(plain[:-1], roots[:-1]))
+    assert err < bound < err_plain
+    assert abs(got[-1] - roots[-1]) / abs(roots[-1]) < 10 * eps / abs(c)
+    assert zeros(BEAM, n, x).prec == 128
+
+
+def test_approximate_roots_rows_away_from_infinity_unchanged():
+    """Rows with |1 − Σ K_i| above the threshold are the plain matrix's eigenvalues, bit for bit,
+    whatever other rows of the batch are near ∞."""
+    m = BeamModel(BEAM, 15)
+    xs = np.array([0.05, 0.170828525696758, 1.3, 2.9])
+    K = m.gains(xs)
+    got = approximate_roots(m.omega**2, K)
+    for k in (0, 2, 3):
+        alone = approximate_roots(m.omega**2, K[k:k + 1])[0]
+        w = np.sqrt(m.omega**2)
+        A = np.diag(m.omega**2) + np.outer(w, K[k] * w) / (1.0 - K[k].sum())
+        plain = -np.linalg.eigvals(A).astype(complex)
+        assert np.array_equal(got[k], alone)
+        assert np.array_equal(np.sort_complex(got[k]), np.sort_complex(plain))
