@@ -204,3 +204,23 @@ def test_jobs_share_the_pool_and_come_back_in_order():
         assert values[0] == 3 and values[2] == "X"
         assert values[1].startswith("b: ERROR ZeroDivisionError"), values[1]
     assert reg._schedule(jobs, [j.cost for j in jobs]) == [1, 0, 2]
+
+
+def test_job_after_claims_runs_in_their_task():
+    """A job naming claims in ``after`` runs in the same worker as they do (after them, so it
+    finds what they cached); two such jobs share one task, a job without ``after`` gets its own."""
+    import os
+
+    from flexsym.report.artifacts import AFTER_CLAIMS
+
+    claims = reg.select(claim_id=["ch2.k_values", "ch2.eq2.20"])
+    jobs = [reg.Job("p1", os.getpid, after=("ch2.k_values", "ch2.eq2.20")),
+            reg.Job("p2", os.getpid, after=("ch2.eq2.20",)),
+            reg.Job("p3", os.getpid, after=("not.run",))]
+    plan = reg._with_jobs(reg._tasks(claims), jobs)
+    assert plan == [(["ch2.k_values", "ch2.eq2.20"], [0, 1]), ([], [2])]
+    results, pids = reg.run_all(claims, jobs, jobs=2)
+    assert [r.claim.id for r in results] == ["ch2.k_values", "ch2.eq2.20"]
+    assert pids[0] == pids[1] != os.getpid()
+    known = set(reg.load_all())
+    assert all(set(ids) <= known for ids in AFTER_CLAIMS.values())

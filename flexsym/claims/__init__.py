@@ -249,12 +249,17 @@ class Job:
     ``func(*args)`` is called in a worker process, so ``func`` must be a module-level
     function (the pool pickles it by name) and ``args`` picklable; its return value is
     handed back.  ``cost`` is the expected time in seconds, used only to order the work.
+    ``after`` names claims whose work the job repeats (a derivation re-deriving what
+    they derived): in a parallel run the job goes into the same task as those claims,
+    after them, so it finds their results in the worker's in-process caches.  Only
+    where the work runs changes, never what it returns.
     """
 
     id: str
     func: Callable
     args: tuple = ()
     cost: float = 1.0
+    after: tuple[str, ...] = ()
 
 
 EXPECTED_SECONDS: dict[str, float] = {
@@ -295,10 +300,9 @@ def _run_job(job: Job):
 
 
 def _run_task(task):
-    """Worker entry: a list of claim ids (one task) or a :class:`Job`."""
-    if isinstance(task, Job):
-        return _run_job(task)
-    return _run_by_ids(task[0], task[1])
+    """Worker entry: ``(claim ids, figure_dir, jobs)``, the claims first, then the jobs."""
+    ids, figure_dir, jobs = task
+    return (_run_by_ids(ids, figure_dir) if ids else []), [_run_job(job) for job in jobs]
 
 
 def _tasks(claims: list[Claim]) -> list[list[str]]:
@@ -314,6 +318,36 @@ def _tasks(claims: list[Claim]) -> list[list[str]]:
             where[c.group] = [c.id]
             tasks.append(where[c.group])
     return tasks
+
+
+def _with_jobs(groups: list[list[str]], extra: list[Job]) -> list[tuple[list[str], list[int]]]:
+    """The tasks of a parallel run: ``(claim ids, indices into extra)``.
+
+    A job with ``after`` joins the task of the first of those claims that is being run,
+    and the tasks of the others are merged into it (claims first, in their order); a
+    job without (or whose claims are not run) is a task of its own.
+
+    >>> jobs = [Job("d", str, after=("b", "c")), Job("e", str)]
+    >>> _with_jobs([["a"], ["b"], ["c", "c2"]], jobs)
+    [(['a'], []), (['b', 'c', 'c2'], [0]), ([], [1])]
+    """
+    tasks: list[tuple[list[str], list[int]] | None] = [(list(g), []) for g in groups]
+    home = {cid: k for k, g in enumerate(groups) for cid in g}
+    alone: list[tuple[list[str], list[int]]] = []
+    for j, job in enumerate(extra):
+        ks = list(dict.fromkeys(home[cid] for cid in job.after if cid in home))
+        if not ks:
+            alone.append(([], [j]))
+            continue
+        first = ks[0]
+        for k in ks[1:]:
+            tasks[first][0].extend(tasks[k][0])
+            tasks[first][1].extend(tasks[k][1])
+            for cid in tasks[k][0]:
+                home[cid] = first
+            tasks[k] = None
+        tasks[first][1].append(j)
+    return [t for t in tasks if t is not None] + alone
 
 
 def _schedule(tasks: list, costs: list[float]) -> list[int]:
@@ -388,33 +422,29 @@ def run_all(claims: Iterable[Claim], extra: Iterable[Job] = (), ctx: ClaimContex
         by_id = {c.id: c for c in claims}
         done: dict[str, ClaimResult] = {}
         finished: dict[int, object] = {}
-        groups = _tasks(claims)
-        tasks: list = [(ids, ctx.figure_dir) for ids in groups] + extra
-        cost = [sum(expected.get(cid, _DEFAULT_SECONDS) for cid in ids) for ids in groups]
-        cost += [job.cost for job in extra]
+        plan = _with_jobs(_tasks(claims), extra)
+        tasks = [(ids, ctx.figure_dir, [extra[j] for j in js]) for ids, js in plan]
+        cost = [sum(expected.get(cid, _DEFAULT_SECONDS) for cid in ids)
+                + sum(extra[j].cost for j in js) for ids, js in plan]
         mp = multiprocessing.get_context("spawn")
         with cf.ProcessPoolExecutor(max_workers=jobs, mp_context=mp) as pool:
             futs = {pool.submit(_run_task, tasks[i]): i for i in _schedule(tasks, cost)}
             for fut in cf.as_completed(futs):
-                i = futs[fut]
-                if i >= len(groups):  # a job
-                    job = extra[i - len(groups)]
-                    try:
-                        finished[i - len(groups)] = fut.result()
-                    except Exception as exc:  # a worker that died is reported, never aborts
-                        finished[i - len(groups)] = f"{job.id}: ERROR worker failed: {exc}"
-                    if progress is not None:
-                        progress(len(done) + len(finished), total, job)
-                    continue
+                ids, js = plan[futs[fut]]
                 try:
-                    parts = fut.result()
+                    parts, vals = fut.result()
                 except Exception as exc:  # a worker that died is reported, never aborts
                     parts = [(cid, Outcome(Verdict.ERROR, "", "", f"worker failed: {exc}"), 0.0)
-                             for cid in groups[i]]
+                             for cid in ids]
+                    vals = [f"{extra[j].id}: ERROR worker failed: {exc}" for j in js]
                 for cid, outcome, secs in parts:
                     done[cid] = ClaimResult(by_id[cid], outcome, secs)
                     if progress is not None:
                         progress(len(done) + len(finished), total, by_id[cid])
+                for j, val in zip(js, vals):
+                    finished[j] = val
+                    if progress is not None:
+                        progress(len(done) + len(finished), total, extra[j])
         results = [done[c.id] for c in claims]
         values = [finished[k] for k in range(len(extra))]
     if progress is not None and total:

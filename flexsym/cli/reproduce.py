@@ -111,7 +111,8 @@ def _artifact_jobs(reg, stage: Path, derivations: bool, notebooks: bool):
 
     def add(job_id, func, *args):
         slots.append(len(jobs))
-        jobs.append(reg.Job(job_id, func, args, art.EXPECTED_SECONDS.get(job_id, 10.0)))
+        jobs.append(reg.Job(job_id, func, args, art.EXPECTED_SECONDS.get(job_id, 10.0),
+                            after=art.AFTER_CLAIMS.get(job_id, ())))
 
     if derivations:
         scripts = art.derivation_scripts()
