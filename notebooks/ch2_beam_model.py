@@ -242,14 +242,22 @@ assert remainder == 0
 # the textbook (2.17) with `mpmath.quad` at 40 digits (plus guard digits for the
 # cosh/sinh cancellation) at the actual roots k_iL, i = 1..5, and compare with
 # `Phi(i, digits=30)`, i.e. 2σ_i/(k_iL). Tolerance: 1e-25, far above the quadrature
-# error at this precision and far below any formula error.
+# error at this precision and far below any formula error. The 20 integrals share
+# `quad`'s nodes, so each φ_i remembers its values there (the same numbers, computed once).
 
 # %%
 def phi_textbook_mp(i):
     u = kL(i, 60)
     sig = (mpmath.cosh(u) + mpmath.cos(u)) / (mpmath.sinh(u) + mpmath.sin(u))
-    return lambda t: (mpmath.cosh(u * t) - mpmath.cos(u * t)
-                      - sig * (mpmath.sinh(u * t) - mpmath.sin(u * t)))
+    seen = {}
+
+    def phi(t):
+        if t not in seen:
+            seen[t] = (mpmath.cosh(u * t) - mpmath.cos(u * t)
+                       - sig * (mpmath.sinh(u * t) - mpmath.sin(u * t)))
+        return seen[t]
+
+    return phi
 
 
 with mpmath.workdps(50):
