@@ -165,11 +165,11 @@ class TransferFunctionDerivation:
     @property
     def dn(self) -> sp.Expr:
         """det(λM + K)/λ, the derived d_n(λ) (exact division in the ring)."""
-        return self._ring_det.exquo(self._ring_det.ring.gens[0]).as_expr()
+        return _as_expr(self._ring_det.exquo(self._ring_det.ring.gens[0]))
 
     def numerator_coeff(self, k: int) -> sp.Expr:
         """Coefficient of λ^k in the derived numerator."""
-        return self._ring_num.coeff_wrt(self._ring_num.ring.gens[0], k).as_expr()
+        return _as_expr(self._ring_num.coeff_wrt(self._ring_num.ring.gens[0], k))
 
     @property
     def numerator_degree(self) -> int:
@@ -189,7 +189,22 @@ class TransferFunctionDerivation:
 def _compose(p, values: dict) -> sp.Expr:
     R = p.ring
     pairs = [(R.from_expr(k), R.from_expr(sp.sympify(v))) for k, v in values.items()]
-    return p.compose(pairs).as_expr()
+    return _as_expr(p.compose(pairs))
+
+
+_RING_IMAGES: dict = {}
+"""Expressions made by :func:`_as_expr`, each mapped to the ring element it came from."""
+_RING_IMAGES_MAX = 4096
+
+
+def _as_expr(p) -> sp.Expr:
+    """``p.as_expr()``, remembering ``p``: :func:`zero_difference` then maps the expression
+    back into its ring by renaming generators (``set_ring``) instead of re-reading it."""
+    e = p.as_expr()
+    if len(_RING_IMAGES) >= _RING_IMAGES_MAX:
+        _RING_IMAGES.clear()
+    _RING_IMAGES[e] = p
+    return e
 
 
 def _ring(sym: NumeratorSymbols):
@@ -243,7 +258,8 @@ def derive_transfer_function(n: int) -> TransferFunctionDerivation:
     num = (dC * xnum).to_list()[0][0]                # C adj(A) F
     g = num.gcd(det)
     red_num, red_den = num.exquo(g), det.exquo(g)    # the sp.cancel step, in the ring
-    to = R.to_sympy
+    to = _as_expr
+    num_expr, det_expr = to(num), to(det)
     checks = MappingProxyType({
         "back_substitution": residual.is_zero_matrix,
         "det_nonzero": det != 0,
@@ -255,8 +271,10 @@ def derive_transfer_function(n: int) -> TransferFunctionDerivation:
         M=sp.ImmutableMatrix(M), K=sp.ImmutableMatrix(K), F=sp.ImmutableMatrix(F),
         C=sp.ImmutableMatrix(C), A=sp.ImmutableMatrix(A),
         adjugate_F=sp.ImmutableMatrix(xnum.to_Matrix()),
-        det=to(det), numerator=to(num),
-        reduced_numerator=to(red_num), reduced_denominator=to(red_den),
+        det=det_expr, numerator=num_expr,
+        # g = 1 (checked above) makes the reduced pair (num, det) itself: reuse the expressions
+        reduced_numerator=num_expr if red_num == num else to(red_num),
+        reduced_denominator=det_expr if red_den == det else to(red_den),
         checks=checks, _ring_num=num, _ring_det=det,
     )
 
@@ -336,6 +354,12 @@ def _in_ring(ring, expr: sp.Expr):
     Cached by the (immutable) expression: a derived numerator is compared with several
     targets, and converting it is most of the cost of a comparison.
     """
+    known = _RING_IMAGES.get(expr)
+    if known is not None:
+        try:
+            return known.set_ring(ring)   # the same polynomial, generators renamed
+        except (sp.polys.polyerrors.GeneratorsError, sp.polys.polyerrors.CoercionFailed):
+            pass
     try:
         return ring.from_expr(expr)
     except (ValueError, sp.PolynomialError, sp.polys.polyerrors.CoercionFailed):

@@ -384,3 +384,20 @@ def test_zero_difference_paths_agree_with_expand():
     for lhs, rhs in cases:
         assert zero_difference(lhs, rhs) == (sp.expand(lhs - rhs) == 0), (lhs, rhs)
     assert not _differ_at_a_point((lam - t) / lam, sp.Integer(0), [lam, w])
+
+
+def test_ring_images_are_the_expressions_read_back():
+    """zero_difference maps a derived expression back into ℚ[its symbols] by renaming the
+    generators of the ring it came from; that is the polynomial ``from_expr`` reads from it."""
+    import sympy as sp
+
+    from flexsym import numerator as num_mod
+
+    d = num_mod.derive_transfer_function(3)
+    s = d.symbols
+    for expr in (d.numerator, d.det, d.dn, d.numerator_coeff(2),
+                 d.numerator_at(dict(zip(s.phi, s.Phi)))):
+        assert expr in num_mod._RING_IMAGES
+        gens = tuple(sorted(expr.free_symbols, key=sp.default_sort_key))
+        ring = sp.ring(gens, sp.QQ)[0]
+        assert num_mod._in_ring(ring, expr) == ring.from_expr(expr)
