@@ -162,3 +162,46 @@ def test_project_notebook_math_is_typeset_offline(name, tmp_path):
     assert dom.count("<mjx-container") >= 5
     raw = [m.group(0) for m in RAW_TEX.finditer(text)]
     assert not raw, f"raw TeX visible in {name}: {raw[:5]}"
+
+
+SPOILER = '''# %%
+import os, warnings, mpmath, numpy as np
+secret = 42
+mpmath.mp.dps = 50
+np.seterr(all="raise")
+warnings.simplefilter("error")
+os.chdir("/")
+'''
+
+CHECKER = '''# %%
+import multiprocessing, os, warnings, mpmath, numpy as np
+import __main__
+assert "secret" not in globals()
+assert mpmath.mp.dps == 15 and np.geterr()["divide"] != "raise"
+assert not any(f[0] == "error" and f[2] is Warning for f in warnings.filters)
+assert os.path.basename(os.getcwd()) == "shared_nb"
+assert hasattr(__main__, "__spec__")          # what multiprocessing's spawn looks up
+print(f"count={get_ipython().execution_count}")
+'''
+
+
+def test_shared_kernel_is_reset_between_notebooks(tmp_path):
+    """``flexsym reproduce`` runs the notebooks of a worker in one kernel: before each, what the
+    previous one defined or changed process-wide is gone, and the counter restarts at 1."""
+    src = tmp_path / "shared_nb"
+    src.mkdir()
+    (src / "a_spoiler.py").write_text(SPOILER, encoding="utf-8")
+    (src / "b_checker.py").write_text(CHECKER, encoding="utf-8")
+    out = tmp_path / "html"
+    out.mkdir()
+    try:
+        assert artifacts.execute_notebook_shared(src / "a_spoiler.py", out, None) == \
+            "a_spoiler: executed"
+        pid = artifacts._SHARED["km"].provisioner.pid
+        assert artifacts.execute_notebook_shared(src / "b_checker.py", out, None) == \
+            "b_checker: executed"
+        assert artifacts._SHARED["km"].provisioner.pid == pid      # the same kernel
+        assert "count=1" in (out / "b_checker.html").read_text(encoding="utf-8")
+    finally:
+        artifacts._shutdown_shared_kernel()
+    assert "km" not in artifacts._SHARED

@@ -133,7 +133,7 @@ def _artifact_jobs(reg, stage: Path, derivations: bool, notebooks: bool):
                 slots.append(error)
             else:
                 for path in paths:
-                    add(f"notebooks/{path.stem}", art.execute_notebook, path,
+                    add(f"notebooks/{path.stem}", art.execute_notebook_shared, path,
                         stage / "notebooks", mathjax_url)
                 if mathjax_url is None:
                     slots.append(art.NO_MATHJAX)

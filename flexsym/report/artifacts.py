@@ -26,6 +26,7 @@ from pathlib import Path
 
 __all__ = ["project_root", "derivation_scripts", "build_derivations", "build_derivation",
            "notebook_paths", "prepare_notebooks", "execute_notebooks", "execute_notebook",
+           "execute_notebook_shared",
            "mathjax_source", "EXPECTED_SECONDS", "AFTER_CLAIMS", "NO_MATHJAX"]
 
 _MATHJAX_JS = "tex-svg-full.js"
@@ -218,8 +219,102 @@ NO_MATHJAX = ("notebooks: math shown as TeX source (no MathJax to typeset it off
               "pip install 'flexsym[notebooks]')")
 
 
+_KERNEL_STATE = """
+import sys as _s
+_s.modules["flexsym._kernel_state"] = _st = type(_s)("flexsym._kernel_state")
+import copy, os, warnings
+import matplotlib, mpmath, numpy, flint
+_st.saved = dict(cwd=os.getcwd(), path=list(_s.path), filters=list(warnings.filters),
+                 rc=copy.deepcopy(dict(matplotlib.rcParams)), mp=mpmath.mp.prec,
+                 err=numpy.geterr(), flint=flint.ctx.prec,
+                 main={k: v for k, v in vars(_s.modules["__main__"]).items()
+                       if k.startswith("__") and k.endswith("__")})
+del _s, _st, copy, os, warnings, matplotlib, mpmath, numpy, flint
+"""
+
+_KERNEL_RESET = """
+get_ipython().run_line_magic("reset", "-f")
+import sys as _s
+_st = _s.modules["flexsym._kernel_state"].saved
+import os, warnings
+import matplotlib, matplotlib.pyplot, mpmath, numpy, flint
+matplotlib.pyplot.close("all")
+os.chdir(_st["cwd"])
+_s.path[:] = _st["path"]
+warnings.filters[:] = _st["filters"]
+matplotlib.rcParams.update(_st["rc"])
+mpmath.mp.prec = _st["mp"]
+numpy.seterr(**_st["err"])
+flint.ctx.prec = _st["flint"]
+get_ipython().execution_count = 1
+del os, warnings, matplotlib, mpmath, numpy, flint
+for _k, _v in _st["main"].items():   # __spec__ & co., which %reset drops (multiprocessing needs it)
+    setattr(_s.modules["__main__"], _k, _v)
+del _s, _st, _k, _v
+"""
+
+_SHARED: dict = {}
+
+
+def _shutdown_shared_kernel() -> None:
+    km = _SHARED.pop("km", None)
+    if km is not None and km.has_kernel:
+        km.shutdown_kernel(now=True)
+    sock = _SHARED.pop("sock", None)
+    if sock is not None:
+        shutil.rmtree(sock, ignore_errors=True)
+
+
+def _run_silently(km, code: str, timeout: float = 120) -> None:
+    """Run ``code`` in the kernel without recording it (store_history=False); raise on error."""
+    kc = km.client()
+    kc.start_channels()
+    try:
+        kc.wait_for_ready(timeout=timeout)
+        reply = kc.execute_interactive(code, store_history=False, timeout=timeout,
+                                       output_hook=lambda msg: None)
+    finally:
+        kc.stop_channels()
+    if reply["content"]["status"] != "ok":
+        raise RuntimeError(f"kernel reset failed: {reply['content'].get('ename')}")
+
+
+def _shared_kernel(path: Path):
+    """This process's kernel for notebooks, reset to the state it started in.
+
+    Started once per process (cwd: the notebook's directory) and shut down at exit;
+    before each notebook its user namespace is cleared (``%reset -f``), figures
+    closed and what a notebook may change process-wide (working directory,
+    ``sys.path``, warning filters, matplotlib's rcParams, mpmath's, NumPy's and
+    python-flint's numeric settings, the execution counter) restored.  Imported modules
+    (and their caches of pure results) stay: that is the time saved.
+    """
+    from jupyter_client import KernelManager
+
+    km = _SHARED.get("km")
+    if km is None or not km.is_alive() or _SHARED.get("cwd") != str(path.parent):
+        _shutdown_shared_kernel()
+        sock = tempfile.mkdtemp(prefix="flexsym-kernel-")
+        km = KernelManager(kernel_name="python3", transport="ipc", ip=os.path.join(sock, "k"))
+        # no history database: the execution counter restarts at 1 for every notebook
+        km.start_kernel(cwd=str(path.parent), extra_arguments=["--HistoryManager.enabled=False"])
+        _SHARED.update(km=km, sock=sock, cwd=str(path.parent))
+        if not _SHARED.get("atexit"):
+            import atexit
+            import multiprocessing.util
+
+            atexit.register(_shutdown_shared_kernel)
+            # a pool worker leaves by os._exit, after multiprocessing's finalizers only
+            multiprocessing.util.Finalize(None, _shutdown_shared_kernel, exitpriority=10)
+            _SHARED["atexit"] = True
+        _run_silently(km, _KERNEL_STATE)
+    else:
+        _run_silently(km, _KERNEL_RESET)
+    return km
+
+
 def execute_notebook(path: Path, out_dir: Path, mathjax_url: str | None,
-                     timeout: int = 900) -> str:
+                     timeout: int = 900, *, reuse_kernel: bool = False) -> str:
     """Execute one notebook with a real kernel and save it as ``out_dir/<name>.html``.
 
     Parameters
@@ -232,6 +327,11 @@ def execute_notebook(path: Path, out_dir: Path, mathjax_url: str | None,
         URL of MathJax relative to the page, from :func:`prepare_notebooks`.
     timeout : int
         Seconds allowed per cell.
+    reuse_kernel : bool
+        Run in this process's shared kernel (see :func:`_shared_kernel`), reset
+        between notebooks, instead of a new kernel: saves the kernel's start and the
+        notebook's imports (~3 s a notebook on the 2-core machine).  The test suite
+        executes every notebook in a kernel of its own.
 
     Returns
     -------
@@ -247,16 +347,25 @@ def execute_notebook(path: Path, out_dir: Path, mathjax_url: str | None,
     path, out_dir = Path(path), Path(out_dir)
     nb = jupytext.read(path)
     try:
-        with tempfile.TemporaryDirectory(prefix="flexsym-kernel-") as sock:
-            # local IPC sockets: nothing listens on TCP (and ipykernel has no warning to print)
-            km = KernelManager(kernel_name="python3", transport="ipc",
-                               ip=os.path.join(sock, "k"))
+        if reuse_kernel:
             try:
+                km = _shared_kernel(path)
                 NotebookClient(nb, km=km, timeout=timeout,
                                resources={"metadata": {"path": str(path.parent)}}).execute()
-            finally:  # the client does not own km, so it leaves the kernel running
-                if km.has_kernel:
-                    km.shutdown_kernel(now=True)
+            except Exception:
+                _shutdown_shared_kernel()   # a failed or hung notebook: the next one starts afresh
+                raise
+        else:
+            with tempfile.TemporaryDirectory(prefix="flexsym-kernel-") as sock:
+                # local IPC sockets: nothing listens on TCP (and ipykernel has no warning)
+                km = KernelManager(kernel_name="python3", transport="ipc",
+                                   ip=os.path.join(sock, "k"))
+                try:
+                    NotebookClient(nb, km=km, timeout=timeout,
+                                   resources={"metadata": {"path": str(path.parent)}}).execute()
+                finally:  # the client does not own km, so it leaves the kernel running
+                    if km.has_kernel:
+                        km.shutdown_kernel(now=True)
         status = "executed"
     except Exception as exc:  # the partially executed notebook is still written
         status = f"FAILED: {type(exc).__name__}"
@@ -264,6 +373,15 @@ def execute_notebook(path: Path, out_dir: Path, mathjax_url: str | None,
                                                   resources={"flexsym_mathjax": mathjax_url})
     (out_dir / f"{path.stem}.html").write_text(body, encoding="utf-8")
     return f"{path.stem}: {status}"
+
+
+def execute_notebook_shared(path: Path, out_dir: Path, mathjax_url: str | None) -> str:
+    """:func:`execute_notebook` in this process's shared kernel (``reuse_kernel=True``).
+
+    What ``flexsym reproduce`` runs in its worker processes (a module-level function,
+    so that the pool can send it by name).
+    """
+    return execute_notebook(path, out_dir, mathjax_url, reuse_kernel=True)
 
 
 def notebook_paths() -> list[Path] | None:
