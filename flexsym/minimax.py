@@ -743,6 +743,39 @@ def _even_coeffs(p, deg):
     return p[::2]
 
 
+def _adj(a: np.ndarray) -> np.ndarray:
+    """:func:`~flexsym.polynomials.adjoint` of a stripped, finite coefficient array (no checks)."""
+    return a * (-1.0) ** (a.size - 1 - np.arange(a.size))
+
+
+def _conv(*ps) -> np.ndarray:
+    """:func:`~flexsym.polynomials.polymul` of stripped, finite factors, bit for bit, without
+    its per-factor validation (the residuals below call it ~10⁵ times per design)."""
+    out = ps[0]
+    for p in ps[1:]:
+        out = np.convolve(out, p)
+    return out
+
+
+def _finite(*ps) -> None:
+    """The ValueError :func:`~flexsym.polynomials.as_poly` raises for a non-finite polynomial."""
+    for p in ps:
+        if not np.isfinite(p).all():
+            raise ValueError("polynomial coefficients must be finite")
+
+
+def _even_residual(deg: int, plus, minus) -> np.ndarray:
+    """``_even_coeffs(polyadd(polyadd(*plus), -minus), deg)`` bit for bit (up to the sign of
+    zero): the sum formed in place, padded on the left as ``polyadd`` pads."""
+    size = max(p.size for p in (*plus, minus))
+    tot = np.zeros(size)
+    for p in plus:
+        tot[size - p.size:] += p
+    tot[size - minus.size:] -= minus
+    _finite(tot)
+    return _even_coeffs(tot, deg)
+
+
 def _solve(fun, x0, max_nfev):
     from scipy.optimize import least_squares
 
@@ -844,9 +877,12 @@ def minimax_parametrized(num, den, weights: Weights, x0, *, form: str = "remark2
     def fun(x):
         sigma, rho, chi = unpack(x)
         if equations == "coefficients":   # (3.28) coefficient by coefficient, unscaled
-            L = polyadd(polymul(FL1, sigma, adjoint(sigma)), polymul(FL2, rho, adjoint(rho)))
-            R = x[-1] ** 2 * polymul(FR, chi, adjoint(chi))
-            return _even_coeffs(polyadd(L, -R), 2 * N)
+            # polyadd(polymul(FL1, σ, σ*), polymul(FL2, ρ, ρ*)) − λ² polymul(FR, χ, χ*), bit for bit
+            _finite(sigma, rho, chi)
+            sigma, rho = as_poly(sigma) if sigma[0] == 0 else sigma, \
+                as_poly(rho) if rho[0] == 0 else rho
+            return _even_residual(2 * N, (_conv(FL1, sigma, _adj(sigma)), _conv(FL2, rho, _adj(rho))),
+                                  x[-1] ** 2 * _conv(FR, chi, _adj(chi)))
         return _Z_at(pts, *at_pts, sigma, rho, chi) / x[-1] ** 2 - 1.0
 
     sol = _solve(fun, x0, max_nfev)
@@ -965,8 +1001,11 @@ def minimax_direct(num, den, weights: Weights, x0, *, max_nfev: int = 4000,
         theta, xi = parts(x)
         chi = polyadd(polymul(C1, theta), polymul(C2, xi))
         if equations == "coefficients":   # (3.23) coefficient by coefficient, unscaled
-            L = polyadd(polymul(AA, theta, adjoint(theta)), polymul(BB, xi, adjoint(xi)))
-            return _even_coeffs(polyadd(L, -x[-1] ** 2 * polymul(chi, adjoint(chi))), 2 * (t + z - 1))
+            # polyadd(polymul(AA, θ, θ*), polymul(BB, ξ, ξ*)) − λ² polymul(χ, χ*), bit for bit
+            theta, xi = as_poly(theta), as_poly(xi)
+            return _even_residual(2 * (t + z - 1),
+                                  (_conv(AA, theta, _adj(theta)), _conv(BB, xi, _adj(xi))),
+                                  x[-1] ** 2 * _conv(chi, _adj(chi)))
         c = np.polyval(chi, pts)
         return (np.abs(A_pts * np.polyval(theta, pts) / c) ** 2
                 + np.abs(B_pts * np.polyval(xi, pts) / c) ** 2) / x[-1] ** 2 - 1.0

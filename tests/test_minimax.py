@@ -314,3 +314,29 @@ def test_cli_structure_refusal_is_one_line(capsys):
         assert d["stable"] and d["equalizer_max_deviation"] <= 1e-6
     else:
         assert rc == 2 and len(err.strip().splitlines()) == 1 and "equalizer" in err, err
+
+
+_coeffs = st.lists(st.floats(-1e3, 1e3, allow_nan=False, allow_infinity=False), min_size=1,
+                   max_size=9)
+
+
+@given(_coeffs, _coeffs, _coeffs, _coeffs, _coeffs, st.floats(0.01, 10.0), st.booleans())
+@example([1.0, 2.0], [0.0, 3.0, -1.0], [1.0, 0.5, 0.25], [2.0], [1.0, 1.0], 1.5, True)
+def test_fast_coefficient_residual_is_polyadd_of_polymul(f1, f2, fr, a, b, lam, lead_zero):
+    """The solvers' coefficient residual (3.28)/(3.23), formed by raw convolutions and one
+    in-place sum, equals polyadd/polymul's (which validate and strip every factor), value for
+    value (array_equal: +0 and −0 alike), leading zeros of a factor included."""
+    from flexsym.minimax import _adj, _conv, _even_coeffs, _even_residual
+    from flexsym.polynomials import adjoint, as_poly, polyadd, polymul
+
+    f1, f2, fr = (as_poly(p) for p in (f1, f2, fr))
+    a = np.array([1.0, *a])
+    b = np.array([0.0, *b]) if lead_zero else np.array(b)
+    chi = polyadd(polymul(f1, a), polymul(f2, b))
+    deg = 2 * max(p.size for p in (polymul(f1, a, a), polymul(f2, b, b), polymul(fr, chi, chi)))
+    L = polyadd(polymul(f1, a, adjoint(a)), polymul(f2, b, adjoint(b)))
+    ref = _even_coeffs(polyadd(L, -lam**2 * polymul(fr, chi, adjoint(chi))), deg)
+    bs = as_poly(b)
+    got = _even_residual(deg, (_conv(f1, a, _adj(a)), _conv(f2, bs, _adj(bs))),
+                         lam**2 * _conv(fr, chi, _adj(chi)))
+    assert np.array_equal(got, ref)
