@@ -263,17 +263,18 @@ class Job:
 
 
 EXPECTED_SECONDS: dict[str, float] = {
-    "ch3.nmp_trend": 25, "ch3.eq3.8": 19, "ch3.table3.2.tau1.6": 17, "ch3.ex3.2.convergence": 13,
-    "ch3.minimax.mixsyn": 7, "robust.table3.3.statespace": 6, "ch3.table3.3.statespace.fit": 6,
-    "robust.table3.3.minimax": 4, "ch4.example4.2.optimum": 4, "ch3.exact.poles": 3,
-    "ch3.leadlag.design_procedure": 3, "ch3.leadlag.lead_unstable": 3, "robust.table3.6": 3,
-    "robust.table4.2": 3, "robust.table3.2.tau0.5": 3, "ch2.hamilton.pde": 2, "ch4.thm4.2": 2,
-    "ch3.thm3.1.part2": 2, "ch3.table3.6.nominal": 2, "ch2.hamilton.bc": 2, "ch4.thm4.1": 2,
+    "ch3.table3.2.tau1.6": 25, "ch3.nmp_trend": 16, "ch3.eq3.8": 15, "ch3.ex3.2.convergence": 12,
+    "ch3.table3.3.statespace.fit": 9, "ch3.minimax.mixsyn": 8, "ch4.example4.2.optimum": 6,
+    "ch3.leadlag.design_procedure": 6, "ch3.leadlag.lead_unstable": 5, "ch3.exact.poles": 5,
+    "robust.table4.2": 4, "robust.table3.6": 4, "robust.table3.2.tau0.5": 4,
+    "ch3.sumK_near_zero": 4, "ch2.hamilton.pde": 4, "robust.table3.3.minimax": 3, "ch4.thm4.2": 3,
+    "ch3.thm3.1.part1": 3, "ch3.table3.6.nominal": 3, "ch2.spillover.eq2.32": 3, "ch4.thm4.1": 2,
+    "ch4.table4.1": 2, "ch3.table3.4": 2, "ch3.exact.convergence": 2,
 }
 """Expected seconds of the slower claims on the 2-core machine, for ordering only.
 
 Wall seconds per claim of a full ``flexsym reproduce`` (2 workers, derivations and
-notebooks beside them) on 2026-12-15, rounded.
+notebooks beside them) on 2026-12-15 (second session), rounded.
 
 :func:`run_all` starts the costliest tasks first; a claim not listed here counts
 1 s.  ``flexsym reproduce`` overrides these with the timings of the

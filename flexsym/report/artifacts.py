@@ -63,16 +63,17 @@ def project_root() -> Path | None:
 
 EXPECTED_SECONDS: dict[str, float] = {
     "derivations/ch2_configurations": 4.0, "derivations/ch2_hamilton_beam": 3.0,
-    "derivations/ch2_modes": 3.0, "derivations/ch3_departure_angles": 1.0,
-    "derivations/ch3_exact_pde": 9.0, "derivations/ch3_numerator_an": 6.0,
-    "derivations/ch4_placement": 2.0,
-    "notebooks/ch2_beam_model": 13.0, "notebooks/ch2_spillover": 4.0,
-    "notebooks/ch3_leadlag": 4.0, "notebooks/ch3_minimax": 16.0,
-    "notebooks/ch3_zero_loci": 11.0, "notebooks/ch4_sensor_placement": 6.0,
-    "notebooks/robustness": 7.0, "notebooks/structures": 7.0,
+    "derivations/ch2_modes": 1.5, "derivations/ch3_departure_angles": 0.5,
+    "derivations/ch3_exact_pde": 6.0, "derivations/ch3_numerator_an": 6.0,
+    "derivations/ch4_placement": 3.0,
+    "notebooks/ch2_beam_model": 15.0, "notebooks/ch2_spillover": 3.0,
+    "notebooks/ch3_leadlag": 3.0, "notebooks/ch3_minimax": 14.0,
+    "notebooks/ch3_zero_loci": 12.0, "notebooks/ch4_sensor_placement": 6.0,
+    "notebooks/robustness": 7.0, "notebooks/structures": 8.0,
 }
-"""Expected seconds of each derivation and notebook (each run alone on the 2-core machine,
-2026-12-15).
+"""Expected seconds of each derivation and notebook on the 2-core machine (2026-12-15, second
+session: a derivation after the claims of :data:`AFTER_CLAIMS`, a notebook in a worker's
+shared kernel).
 
 Used only to order the work of ``flexsym reproduce`` (costliest first); an entry not
 listed counts 10 s.
