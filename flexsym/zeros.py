@@ -263,14 +263,14 @@ def approximate_roots(omega2: np.ndarray, K: np.ndarray, newton_steps: int = 0, 
 
     Notes
     -----
-    Near a zero at infinity (0 < |c| ≤ 1e-10 Σ|K_i|) the rank-one part w(Kw)ᵀ/c
+    Near a zero at infinity (0 < ``|c| ≤ 1e-10 Σ|K_i|``) the rank-one part w(Kw)ᵀ/c
     dominates the matrix and the eigensolver's error ε‖A‖ swamps every zero but
     the largest (at c = −3.4e-13 the next one is off by 2e-6 relative, too far
     for the certificate's Newton steps).  There the other n − 1 zeros are taken
     from the bordered pencil [[Ω², w], [(Kw)ᵀ, −c]] − μ[[I, 0], [0, 0]] (the
     secular equation without the division by c: entries O(1), a QZ backward
     error of O(ε)), the largest one from the matrix as before.  Rows with larger
-    |c| are unchanged (bit for bit).
+    ``|c|`` are unchanged (bit for bit).
     """
     omega2 = np.asarray(omega2, dtype=float)
     K = np.asarray(K, dtype=float)
@@ -303,7 +303,7 @@ def approximate_roots(omega2: np.ndarray, K: np.ndarray, newton_steps: int = 0, 
 
 
 _NEAR_INFINITY = 1e-10
-"""|c|/Σ|K_i| below which :func:`approximate_roots` takes the smaller zeros from the
+"""``|c|/Σ|K_i|`` below which :func:`approximate_roots` takes the smaller zeros from the
 bordered pencil (a zero near ∞)."""
 
 

@@ -87,7 +87,7 @@ AFTER_CLAIMS: dict[str, tuple[str, ...]] = {
     "derivations/ch3_exact_pde": ("ch3.exact.poles", "ch3.exact.convergence", "ch3.exact.nmp"),
     "derivations/ch3_numerator_an": ("ch3.eq3.8",),
 }
-"""Claims whose derivations a script repeats (:attr:`flexsym.claims.Job.after`).
+"""Claims whose derivations a script repeats (``after`` of :class:`flexsym.claims.Job`).
 
 ``flexsym reproduce`` runs the script in the same worker, after them, where the
 derivations they cached (``derive_modes``, ``derive_model_matrices``,
@@ -329,7 +329,7 @@ def execute_notebook(path: Path, out_dir: Path, mathjax_url: str | None,
     timeout : int
         Seconds allowed per cell.
     reuse_kernel : bool
-        Run in this process's shared kernel (see :func:`_shared_kernel`), reset
+        Run in this process's shared kernel (``_shared_kernel``), reset
         between notebooks, instead of a new kernel: saves the kernel's start and the
         notebook's imports (~3 s a notebook on the 2-core machine).  The test suite
         executes every notebook in a kernel of its own.
