@@ -34,6 +34,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .errors import AssumptionError, FlexsymError
+from .polynomials import _adjoint_of as _adj
 from .polynomials import (
     AXIS_TOL,
     adjoint,
@@ -741,11 +742,6 @@ def _even_coeffs(p, deg):
     p = np.asarray(p, float)
     p = np.concatenate([np.zeros(max(0, deg + 1 - p.size)), p])[-(deg + 1):]
     return p[::2]
-
-
-def _adj(a: np.ndarray) -> np.ndarray:
-    """:func:`~flexsym.polynomials.adjoint` of a stripped, finite coefficient array (no checks)."""
-    return a * (-1.0) ** (a.size - 1 - np.arange(a.size))
 
 
 def _conv(*ps) -> np.ndarray:

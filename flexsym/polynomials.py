@@ -115,10 +115,12 @@ def adjoint(p) -> np.ndarray:
     >>> bool(np.isclose(np.polyval(adjoint(p), s), np.polyval(p, -s)))
     True
     """
-    a = as_poly(p)
-    deg = a.size - 1
-    signs = (-1.0) ** (deg - np.arange(a.size))
-    return a * signs
+    return _adjoint_of(as_poly(p))
+
+
+def _adjoint_of(a: np.ndarray) -> np.ndarray:
+    """:func:`adjoint` of a coefficient array already stripped and checked (the solvers' hot path)."""
+    return a * (-1.0) ** (a.size - 1 - np.arange(a.size))
 
 
 def polymul(*ps) -> np.ndarray:

@@ -314,6 +314,32 @@ def _shared_kernel(path: Path):
     return km
 
 
+@contextlib.contextmanager
+def _fresh_kernel():
+    """A kernel manager of a new kernel (started by the client), shut down afterwards."""
+    from jupyter_client import KernelManager
+
+    with tempfile.TemporaryDirectory(prefix="flexsym-kernel-") as sock:
+        # local IPC sockets: nothing listens on TCP (and ipykernel has no warning to print)
+        km = KernelManager(kernel_name="python3", transport="ipc", ip=os.path.join(sock, "k"))
+        try:
+            yield km
+        finally:  # the client does not own km, so it leaves the kernel running
+            if km.has_kernel:
+                km.shutdown_kernel(now=True)
+
+
+@contextlib.contextmanager
+def _reused_kernel(path: Path):
+    """The shared kernel (:func:`_shared_kernel`), shut down if the notebook fails or hangs (the
+    next one then starts afresh)."""
+    try:
+        yield _shared_kernel(path)
+    except Exception:
+        _shutdown_shared_kernel()
+        raise
+
+
 def execute_notebook(path: Path, out_dir: Path, mathjax_url: str | None,
                      timeout: int = 900, *, reuse_kernel: bool = False) -> str:
     """Execute one notebook with a real kernel and save it as ``out_dir/<name>.html``.
@@ -342,31 +368,14 @@ def execute_notebook(path: Path, out_dir: Path, mathjax_url: str | None,
     """
     import jupytext
     import nbformat
-    from jupyter_client import KernelManager
     from nbclient import NotebookClient
 
     path, out_dir = Path(path), Path(out_dir)
     nb = jupytext.read(path)
     try:
-        if reuse_kernel:
-            try:
-                km = _shared_kernel(path)
-                NotebookClient(nb, km=km, timeout=timeout,
-                               resources={"metadata": {"path": str(path.parent)}}).execute()
-            except Exception:
-                _shutdown_shared_kernel()   # a failed or hung notebook: the next one starts afresh
-                raise
-        else:
-            with tempfile.TemporaryDirectory(prefix="flexsym-kernel-") as sock:
-                # local IPC sockets: nothing listens on TCP (and ipykernel has no warning)
-                km = KernelManager(kernel_name="python3", transport="ipc",
-                                   ip=os.path.join(sock, "k"))
-                try:
-                    NotebookClient(nb, km=km, timeout=timeout,
-                                   resources={"metadata": {"path": str(path.parent)}}).execute()
-                finally:  # the client does not own km, so it leaves the kernel running
-                    if km.has_kernel:
-                        km.shutdown_kernel(now=True)
+        with (_reused_kernel(path) if reuse_kernel else _fresh_kernel()) as km:
+            NotebookClient(nb, km=km, timeout=timeout,
+                           resources={"metadata": {"path": str(path.parent)}}).execute()
         status = "executed"
     except Exception as exc:  # the partially executed notebook is still written
         status = f"FAILED: {type(exc).__name__}"
