@@ -5,6 +5,8 @@ import functools
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from flexsym.errors import HinfError
 from flexsym.plots import equalizer_plot
@@ -138,3 +140,47 @@ def test_equalizer_plot_draws_the_flat_line():
     total = [ln for ln in fig.axes[0].get_lines() if ln.get_label() == "$|VS|^2+|WT|^2$"][0]
     assert np.max(np.abs(np.asarray(total.get_ydata()) / r.lam**2 - 1)) < 1e-9
     plt.close(fig)
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.integers(2, 9), st.integers(0, 2**32 - 1), st.booleans())
+def test_arb_eigenvalues_are_enclosed_and_agree_with_mpmath_qr(n, seed, cluster):
+    """The certified Arb path of the high-precision eigenvalues against mpmath's QR at 40 digits.
+
+    Random real matrices, and ones with a cluster of nearly equal eigenvalues (as in the
+    H∞ controllers that cancel lightly damped poles): every mpmath eigenvalue is within
+    1e-25·‖A‖ of an Arb midpoint (the balls are certified; mpmath's QR is not).
+    """
+    import mpmath
+
+    from flexsym.hinf import _arb_eigvals, _mp_eigvals
+
+    rng = np.random.default_rng(seed)
+    A = rng.standard_normal((n, n))
+    if cluster:
+        Q = rng.standard_normal((n, n))
+        D = np.diag(np.r_[np.full(2, -0.1) + 1e-9 * rng.standard_normal(2), rng.standard_normal(n - 2)])
+        A = Q @ D @ np.linalg.inv(Q)
+    with mpmath.workdps(40):
+        M = mpmath.matrix(A.tolist())
+        arb = _arb_eigvals(M, mpmath.mp.prec)
+        qr = np.array([complex(e) for e in mpmath.eig(M, left=False, right=False)])
+        assert arb is not None
+        np.testing.assert_array_equal(_mp_eigvals(M), arb)
+    scale = np.abs(A).sum()
+    assert len(arb) == n
+    for z in qr:
+        assert np.min(np.abs(arb - z)) <= 1e-25 * scale
+
+
+def test_mp_eigvals_falls_back_to_mpmath_when_arb_cannot_isolate(monkeypatch):
+    import mpmath
+
+    import flexsym.hinf as H
+
+    monkeypatch.setattr(H, "_arb_eigvals", lambda M, prec: None)
+    with mpmath.workdps(40):
+        M = mpmath.matrix([[0, -1], [1, 0]])
+        np.testing.assert_array_equal(np.sort_complex(H._mp_eigvals(M)), [-1j, 1j])
+        assert H._mp_eigvals(mpmath.matrix([[3.5]])).tolist() == [3.5]
+        assert H._mp_eigvals(mpmath.zeros(0, 0)).size == 0
