@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 
 from flexsym import thesis
 from flexsym.latex import display_form, tex
-from flexsym.report.mathrender import MathError, html_math, tex_error, tex_to_svg
+from flexsym.report.mathrender import MathError, _typeset, html_math, tex_error, tex_to_svg
 
 t, x, L = sp.symbols("t x L")
 w = sp.Function("w")(t, x)
@@ -31,7 +31,7 @@ def test_display_form_writes_derivatives_as_subscripts():
 
 def test_svg_is_valid_deterministic_and_sized():
     a = tex_to_svg(r"\frac{\partial J_i}{\partial u} = 2 G^{T} G u")
-    b = tex_to_svg.__wrapped__(r"\frac{\partial J_i}{\partial u} = 2 G^{T} G u")  # uncached
+    b = _typeset(r"\frac{\partial J_i}{\partial u} = 2 G^{T} G u")  # uncached
     assert a == b  # no date or random ids in the file
     root = ET.fromstring(a)
     assert root.tag.endswith("svg")

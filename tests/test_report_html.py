@@ -205,3 +205,27 @@ def test_shared_kernel_is_reset_between_notebooks(tmp_path):
     finally:
         artifacts._shutdown_shared_kernel()
     assert "km" not in artifacts._SHARED
+
+
+def test_equations_typeset_in_the_workers_are_the_reports(tmp_path, monkeypatch):
+    """``run_all(..., finish=(prerender, take))`` typesets each claim's equations in its
+    worker: the SVGs are byte-identical to typesetting them here, and they are every
+    equation the claims' rows of report.html need.  A failing ``work`` is ignored."""
+    import flexsym.claims as reg
+    from flexsym.report import _errata_rows, _ledger_row, prerender
+    from flexsym.report import mathrender
+
+    claims = reg.select(claim_id=["ch2.eq2.25", "ch2.thm2.3", "ch3.K1_bound"])
+    got: dict = {}
+    ctx = reg.ClaimContext(figure_dir=tmp_path)
+    results, _ = reg.run_all(claims, (), ctx, jobs=2, finish=(prerender, got.update))
+    assert len(got) > 5
+    for (s, size), svg in got.items():
+        assert svg == mathrender._typeset(s, size), s
+    monkeypatch.setattr(mathrender, "_SVG", dict(got))
+    for r in results:
+        _ledger_row(r)
+        _errata_rows(r)
+    assert mathrender._SVG.keys() == got.keys()        # nothing left to typeset here
+    parts, values, made = reg._run_task((["ch2.thm2.3"], tmp_path, [], int))   # the worker's side
+    assert made == [] and values == [] and parts[0][1].verdict == results[1].outcome.verdict

@@ -301,9 +301,19 @@ def _run_job(job: Job):
 
 
 def _run_task(task):
-    """Worker entry: ``(claim ids, figure_dir, jobs)``, the claims first, then the jobs."""
-    ids, figure_dir, jobs = task
-    return (_run_by_ids(ids, figure_dir) if ids else []), [_run_job(job) for job in jobs]
+    """Worker entry: ``(claim ids, figure_dir, jobs, work)``: the claims, ``work`` on their results, the jobs.
+
+    Returns ``(parts, job values, work values)``.
+    """
+    ids, figure_dir, jobs, work = task
+    parts = _run_by_ids(ids, figure_dir) if ids else []
+    made = []
+    for cid, outcome, secs in parts if work is not None else ():
+        try:
+            made.append(work(ClaimResult(_REGISTRY[cid], outcome, secs)))
+        except Exception:  # only a head start: the caller does the work itself if missing
+            pass
+    return parts, [_run_job(job) for job in jobs], made
 
 
 def _tasks(claims: list[Claim]) -> list[list[str]]:
@@ -375,7 +385,9 @@ def run_claims(claims: Iterable[Claim], ctx: ClaimContext | None = None,
 
 def run_all(claims: Iterable[Claim], extra: Iterable[Job] = (), ctx: ClaimContext | None = None,
             progress: Callable[[int, int, object], None] | None = None, jobs: int = 1,
-            costs: dict[str, float] | None = None) -> tuple[list[ClaimResult], list]:
+            costs: dict[str, float] | None = None,
+            finish: tuple[Callable[[ClaimResult], object], Callable[[object], None]] | None = None,
+            ) -> tuple[list[ClaimResult], list]:
     """Run ``claims`` and the ``extra`` jobs, in one pool of ``jobs`` worker processes.
 
     Parameters
@@ -392,6 +404,13 @@ def run_all(claims: Iterable[Claim], extra: Iterable[Job] = (), ctx: ClaimContex
         Expected seconds per claim id (over :data:`EXPECTED_SECONDS`).  With
         ``jobs > 1`` the tasks (a claim, a group of claims, a job) start costliest
         first, so that the longest ones do not finish last on one worker.
+    finish : (callable, callable), optional
+        ``(work, take)``: with ``jobs > 1``, ``work(result)`` is called in the worker
+        on each :class:`ClaimResult` it produced (``work`` a module-level function,
+        its value picklable) and ``take(value)`` here on what it returned — work
+        on the results (e.g. typesetting their equations) done in parallel while
+        other claims run.  A head start only: nothing may depend on it (``work``
+        failing is ignored; it is not called with ``jobs == 1``).
 
     Returns
     -------
@@ -424,7 +443,8 @@ def run_all(claims: Iterable[Claim], extra: Iterable[Job] = (), ctx: ClaimContex
         done: dict[str, ClaimResult] = {}
         finished: dict[int, object] = {}
         plan = _with_jobs(_tasks(claims), extra)
-        tasks = [(ids, ctx.figure_dir, [extra[j] for j in js]) for ids, js in plan]
+        work, take = finish if finish is not None else (None, None)
+        tasks = [(ids, ctx.figure_dir, [extra[j] for j in js], work) for ids, js in plan]
         cost = [sum(expected.get(cid, _DEFAULT_SECONDS) for cid in ids)
                 + sum(extra[j].cost for j in js) for ids, js in plan]
         mp = multiprocessing.get_context("spawn")
@@ -433,11 +453,15 @@ def run_all(claims: Iterable[Claim], extra: Iterable[Job] = (), ctx: ClaimContex
             for fut in cf.as_completed(futs):
                 ids, js = plan[futs[fut]]
                 try:
-                    parts, vals = fut.result()
+                    parts, vals, made = fut.result()
                 except Exception as exc:  # a worker that died is reported, never aborts
                     parts = [(cid, Outcome(Verdict.ERROR, "", "", f"worker failed: {exc}"), 0.0)
                              for cid in ids]
                     vals = [f"{extra[j].id}: ERROR worker failed: {exc}" for j in js]
+                    made = []
+                if take is not None:
+                    for value in made:
+                        take(value)
                 for cid, outcome, secs in parts:
                     done[cid] = ClaimResult(by_id[cid], outcome, secs)
                     if progress is not None:

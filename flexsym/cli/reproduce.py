@@ -147,7 +147,8 @@ def _run(args, reg, selected, stage: Path):
     :data:`flexsym.claims.EXPECTED_SECONDS` and
     :data:`flexsym.report.artifacts.EXPECTED_SECONDS`); nothing written depends on it.
     """
-    from ..report import write_report
+    from ..report import prerender, write_report
+    from ..report.mathrender import seed_svg
 
     ctx = reg.ClaimContext(figure_dir=stage / "figures")
     progress = None if args.quiet else progress_printer(unit="task")
@@ -158,7 +159,8 @@ def _run(args, reg, selected, stage: Path):
     tasks = len(selected) + len(jobs_)
     jobs = min(_usable_cpus(), tasks) if args.jobs == "auto" else args.jobs
     results, values = reg.run_all(selected, jobs_, ctx, progress=progress, jobs=max(1, jobs),
-                                  costs=_previous_seconds(Path(args.out)))
+                                  costs=_previous_seconds(Path(args.out)),
+                                  finish=(prerender, seed_svg))
     extras = [values[s] if isinstance(s, int) else s for s in slots]
     for line in extras:
         print(line)

@@ -17,7 +17,7 @@ from typing import Sequence
 from ..claims import ClaimResult, Verdict
 from .mathrender import html_math
 
-__all__ = ["write_report", "summary_counts", "write_html"]
+__all__ = ["write_report", "summary_counts", "write_html", "prerender"]
 
 _ORDER = [Verdict.VERIFIED, Verdict.DEVIATION, Verdict.REFUTED, Verdict.NOT_CHECKABLE, Verdict.ERROR]
 
@@ -213,6 +213,44 @@ def _printed_equations(claim) -> str:
     return "".join(rows)
 
 
+def _ledger_row(r: ClaimResult) -> str:
+    """The claim's row of the verdict table (its equations typeset)."""
+    e, o = html.escape, r.outcome
+    return (f'<tr id="{e(r.claim.id)}" class="{_vclass(o.verdict.value)}" '
+            f'data-verdict="{e(o.verdict.value)}" data-chapter="{e(r.claim.chapter)}">'
+            f"<td><code>{e(r.claim.id)}"
+            f"</code></td><td>{e(r.claim.source)}</td><td>{e(r.claim.statement)}"
+            f"{_printed_equations(r.claim)}</td>"
+            f"<td>{e(o.verdict.value)}</td><td>{_cell(o.printed, o.printed_tex)}</td>"
+            f"<td>{_cell(o.computed, o.computed_tex)}</td>"
+            f"<td>{e(o.reason)}</td><td><code>{e(r.claim.check)}</code></td></tr>")
+
+
+def _errata_rows(r: ClaimResult) -> list[str]:
+    """The rows of the errata table for the claim's findings."""
+    e = html.escape
+    return [f"<tr><td><a href='#{e(r.claim.id)}'>{e(r.claim.id)}</a></td><td>{e(f.claim)}</td>"
+            f"<td>{_cell(f.printed, f.printed_tex)}</td><td>{_cell(f.computed, f.computed_tex)}</td>"
+            f"<td>{e(f.why)}</td></tr>" for f in r.outcome.findings]
+
+
+def prerender(result: ClaimResult) -> dict[tuple[str, float], bytes]:
+    """Typeset the equations of ``result``'s rows of report.html, here; returns the new SVGs.
+
+    Run in the worker that checked the claim (``run_all(..., finish=prerender)``),
+    so that the equations are typeset in parallel while other claims run; the
+    report's process takes them with :func:`~flexsym.report.mathrender.seed_svg`.
+    The rows themselves are built again by :func:`write_html` from the same
+    strings, so what is typeset cannot drift from what is shown.
+    """
+    from .mathrender import svg_cache
+
+    before = svg_cache().keys()
+    _ledger_row(result)
+    _errata_rows(result)
+    return {k: v for k, v in svg_cache().items() if k not in before}
+
+
 def write_html(results: Sequence[ClaimResult], out_dir: Path, artifacts: Sequence[str] = ()) -> Path:
     """Write ``out_dir/report.html``: counts, the verdict table, errata and embedded figures."""
     out_dir = Path(out_dir)
@@ -223,22 +261,8 @@ def write_html(results: Sequence[ClaimResult], out_dir: Path, artifacts: Sequenc
     for ch in ["all"] + sorted(k for k in counts if k != "all"):
         rows.append(f"<tr><td>{e(ch)}</td>" + "".join(
             f"<td>{counts[ch].get(v.value, 0)}</td>" for v in _ORDER) + "</tr>")
-    ledger = []
-    for r in results:
-        o = r.outcome
-        ledger.append(
-            f'<tr id="{e(r.claim.id)}" class="{_vclass(o.verdict.value)}" '
-            f'data-verdict="{e(o.verdict.value)}" data-chapter="{e(r.claim.chapter)}">'
-            f"<td><code>{e(r.claim.id)}"
-            f"</code></td><td>{e(r.claim.source)}</td><td>{e(r.claim.statement)}"
-            f"{_printed_equations(r.claim)}</td>"
-            f"<td>{e(o.verdict.value)}</td><td>{_cell(o.printed, o.printed_tex)}</td>"
-            f"<td>{_cell(o.computed, o.computed_tex)}</td>"
-            f"<td>{e(o.reason)}</td><td><code>{e(r.claim.check)}</code></td></tr>")
-    errata = [f"<tr><td><a href='#{e(r.claim.id)}'>{e(r.claim.id)}</a></td><td>{e(f.claim)}</td>"
-              f"<td>{_cell(f.printed, f.printed_tex)}</td><td>{_cell(f.computed, f.computed_tex)}</td>"
-              f"<td>{e(f.why)}</td></tr>"
-              for r in results for f in r.outcome.findings]
+    ledger = [_ledger_row(r) for r in results]
+    errata = [row for r in results for row in _errata_rows(r)]
     figs = []
     for r in results:
         for rel in r.outcome.figures:

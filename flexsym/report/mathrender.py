@@ -24,7 +24,7 @@ import io
 import re
 from functools import lru_cache
 
-__all__ = ["tex_error", "tex_to_svg", "html_math", "MathError"]
+__all__ = ["tex_error", "tex_to_svg", "html_math", "MathError", "svg_cache", "seed_svg"]
 
 
 class MathError(ValueError):
@@ -91,23 +91,54 @@ def _pieces(s: str) -> list:
     return out
 
 
-@lru_cache(maxsize=4096)
+# (math string, font size) -> SVG bytes, filled by tex_to_svg here or by seed_svg with SVGs
+# that tex_to_svg made in a worker process (see flexsym.report.prerender)
+_SVG: dict[tuple[str, float], bytes] = {}
+
+
 def tex_to_svg(s: str, fontsize: float = 12.0) -> bytes:
     """SVG (bytes) of the math-mode string ``s``; :class:`MathError` if it cannot be typeset.
 
-    The SVG carries no date, so the same input gives the same bytes.
+    The SVG carries no date, so the same input gives the same bytes; each string is
+    typeset once per process (or once in the worker that :func:`seed_svg` got it from).
+    """
+    key = (s, float(fontsize))
+    svg = _SVG.get(key)
+    if svg is None:
+        svg = _SVG[key] = _typeset(s, fontsize)
+    return svg
+
+
+def _typeset(s: str, fontsize: float = 12.0) -> bytes:
+    """:func:`tex_to_svg` without the cache.
+
+    mathtext parses the string while laying the figure out; a string it cannot
+    parse raises there, before anything is written, and is reported as
+    :class:`MathError` with mathtext's one-line complaint (the same one
+    :func:`tex_error` gives).
     """
     from matplotlib.figure import Figure
 
-    err = _parse_error(s, fontsize)
-    if err is not None:
-        raise MathError(f"mathtext cannot typeset {s[:80]!r}: {err}")
     fig = Figure(figsize=(0.01, 0.01))
     fig.text(0, 0, f"${s}$", fontsize=fontsize)
     buf = io.BytesIO()
-    fig.savefig(buf, format="svg", bbox_inches="tight", pad_inches=0.02, transparent=True,
-                metadata={"Date": None, "Creator": None})
+    try:
+        fig.savefig(buf, format="svg", bbox_inches="tight", pad_inches=0.02, transparent=True,
+                    metadata={"Date": None, "Creator": None})
+    except (ValueError, RuntimeError) as exc:
+        err = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        raise MathError(f"mathtext cannot typeset {s[:80]!r}: {err}") from None
     return buf.getvalue()
+
+
+def svg_cache() -> dict[tuple[str, float], bytes]:
+    """A copy of this process's typeset equations, keyed by (math string, font size)."""
+    return dict(_SVG)
+
+
+def seed_svg(svgs: dict[tuple[str, float], bytes]) -> None:
+    """Take equations typeset by :func:`tex_to_svg` in another process (same flexsym, same matplotlib)."""
+    _SVG.update(svgs)
 
 
 def _img(s: str) -> str:
