@@ -65,8 +65,26 @@ def _bc_determinants(derived: list, printed: list, unknowns: list) -> tuple:
     return dets[0], dets[1]
 
 
+# the last few (derivation, printed, comparisons): check_against_printed and hamilton_findings
+# compare the same derivation with the same printed equations (each a few seconds of simplify)
+_COMPARED: list[tuple[object, dict, dict]] = []
+
+
 def _comparisons(d, printed: dict) -> dict:
-    """Proportionality factors derived/printed (None: not proportional by ±1)."""
+    """Proportionality factors derived/printed (None: not proportional by ±1).
+
+    Remembered for the last four derivation objects (by identity) and printed
+    equations (by equality): the callers compare the same pair repeatedly.
+    """
+    for dd, pp, res in _COMPARED:
+        if dd is d and pp == printed:
+            return dict(res)
+    res = _compare(d, printed)
+    _COMPARED[:] = [(d, dict(printed), res)] + _COMPARED[:3]
+    return dict(res)
+
+
+def _compare(d, printed: dict) -> dict:
     import sympy as sp
 
     from ..hamilton import sign_factor
