@@ -23,6 +23,7 @@ References
 """
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 from typing import Callable, Sequence
@@ -1687,6 +1688,18 @@ def derive_theorem_4_2(n: int = 3, m: int = 2) -> dict:
     >>> bool(np.isclose(u, sol[0])), bool(np.isclose(float(d["J_min"].subs({**g, **q})), res[0]))
     (True, True)
     """
+    import sympy as sp
+
+    d = _derive_theorem_4_2(int(n), int(m))
+    # a fresh dict, its mutable matrices copied: the derivation is cached (the claim, the
+    # derivation script and the notebook of Chapter IV ask for the same one)
+    return {k: (v.copy() if isinstance(v, sp.MutableDenseMatrix) else v) for k, v in d.items()} \
+        | {"checks": dict(d["checks"])}
+
+
+@functools.lru_cache(maxsize=8)
+def _derive_theorem_4_2(n: int, m: int) -> dict:
+    """:func:`derive_theorem_4_2` itself (cached; callers get copies)."""
     import sympy as sp
 
     Gs = sp.MatrixSymbol("G", n, m)

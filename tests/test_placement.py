@@ -65,6 +65,15 @@ def test_symbolic_theorem_4_2():
     q = sp.Matrix(sp.symbols("q0:3", real=True))
     wrong["4.11"] = 2 * (q.T * q)[0, 0] - wrong["4.11"]
     assert not compare_theorem_4_2(d, wrong)["minimum value is (4.11) (per eigenvalue, q^t q = 1)"]
+    # the derivation and its comparison are remembered, but by value: each caller gets its
+    # own copy, and an altered derivation is compared afresh (and fails)
+    d2 = derive_theorem_4_2(3, 2)
+    assert d2["u_solved"] is not d["u_solved"] and d2["u_solved"] == d["u_solved"]
+    d2["u_solved"][0] = 0
+    d2["checks"]["spoilt"] = False
+    assert "spoilt" not in derive_theorem_4_2(3, 2)["checks"]
+    assert not compare_theorem_4_2(d2)["∂J/∂u = 0 solves to (4.10)"]
+    assert compare_theorem_4_2(d) == comparisons
 
 
 @settings(max_examples=30)

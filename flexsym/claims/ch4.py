@@ -284,14 +284,27 @@ def compare_theorem_4_2(derivation: dict, printed: dict | None = None) -> dict[s
     import sympy as sp
 
     d = derivation
-    pr = text.theorem_4_2(*d["shape"]) if printed is None else printed
+    if printed is None:   # the comparison depends on these four only: remembered by their values
+        return dict(_compare_with_printed(tuple(d["shape"]), d["cost"],
+                                          sp.ImmutableMatrix(d["u_solved"]), d["J_min"]))
+    return _compare_4_2(d["cost"], d["u_solved"], d["J_min"], printed)
+
+
+@functools.lru_cache(maxsize=8)
+def _compare_with_printed(shape, cost, u_solved, J_min) -> dict[str, bool]:
+    return _compare_4_2(cost, u_solved, J_min, text.theorem_4_2(*shape))
+
+
+def _compare_4_2(cost, u_solved, J_min, pr) -> dict[str, bool]:
+    import sympy as sp
+
     return {
         "(4.9) is ‖f_i − q_i‖² with f_i = Ψ_i C^t u_i (4.8)":
-            sp.simplify(d["cost"] - pr["4.9"]) == 0,
+            sp.simplify(cost - pr["4.9"]) == 0,
         "∂J/∂u = 0 solves to (4.10)":
-            all(sp.simplify(e) == 0 for e in (d["u_solved"] - pr["4.10"])),
+            all(sp.simplify(e) == 0 for e in (u_solved - pr["4.10"])),
         "minimum value is (4.11) (per eigenvalue, q^t q = 1)":
-            sp.simplify(d["J_min"] - pr["4.11"]) == 0,
+            sp.simplify(J_min - pr["4.11"]) == 0,
     }
 
 

@@ -86,13 +86,14 @@ AFTER_CLAIMS: dict[str, tuple[str, ...]] = {
     "derivations/ch3_departure_angles": ("ch3.thm3.3.departure",),
     "derivations/ch3_exact_pde": ("ch3.exact.poles", "ch3.exact.convergence", "ch3.exact.nmp"),
     "derivations/ch3_numerator_an": ("ch3.eq3.8",),
+    "derivations/ch4_placement": ("ch4.thm4.2",),
 }
 """Claims whose derivations a script repeats (``after`` of :class:`flexsym.claims.Job`).
 
 ``flexsym reproduce`` runs the script in the same worker, after them, where the
 derivations they cached (``derive_modes``, ``derive_model_matrices``,
-``derive_exact_transfer_function``, the symbolic a_n, the Hamilton derivation, the
-departure angles) are already there: the script's checks run on the same objects.
+``derive_exact_transfer_function``, the symbolic a_n, the Hamilton derivation and its
+comparison with the print, the departure angles, Theorem 4.2 and its comparison) are already there: the script's checks run on the same objects.
 Measured on the 2-core machine (a warm worker, 2026-12-15): ch3_exact_pde 10.4 → 5.7 s,
 ch3_numerator_an 8.3 → 5.5 s, ch2_modes 4.3 → 1.4 s, ch2_hamilton_beam 4.0 → 2.8 s,
 ch3_departure_angles 0.8 → 0.0 s.
