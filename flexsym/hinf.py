@@ -258,7 +258,29 @@ def _mp_eigvals(M) -> np.ndarray:
 
 
 def _arb_eigvals(M, prec: int) -> np.ndarray | None:
-    """Midpoints of Arb's certified eigenvalue balls of the real mpmath matrix M (None if not isolated)."""
+    """Midpoints of :func:`_arb_eig_balls`, each part the nearest double (None if not isolated).
+
+    Where an eigenvalue is exactly halfway between two doubles (e.g. (a + d)/2 of a 2 × 2
+    matrix) the midpoint and mpmath's QR value may round to neighbours, one ulp apart.
+    """
+    import mpmath
+
+    balls = _arb_eig_balls(M, prec)
+    if balls is None:
+        return None
+
+    def mpf(x):   # the arf midpoint exactly; mpmath's complex() rounds it to nearest, ties to even
+        man, exp = x.mid().man_exp()
+        return mpmath.mpf((int(man), int(exp)))
+
+    return np.array([complex(mpmath.mpc(mpf(e.real), mpf(e.imag))) for e in balls])
+
+
+def _arb_eig_balls(M, prec: int) -> list | None:
+    """Arb's certified eigenvalue balls (``acb``) of the real mpmath matrix M at ``prec`` bits.
+
+    None when Arb cannot isolate them (or an entry is not a finite real).
+    """
     import flint
 
     def exact(x):
@@ -275,9 +297,7 @@ def _arb_eigvals(M, prec: int) -> np.ndarray | None:
             E = A.eig(multiple=True)
         except (ValueError, AttributeError, TypeError):   # not isolated; mpc or special entries
             return None
-        if not all(e.is_finite() for e in E):
-            return None
-        return np.array([complex(e.mid()) for e in E])
+    return list(E) if all(e.is_finite() for e in E) else None
 
 
 def _omega_grid(num, den, weights, n=20001):

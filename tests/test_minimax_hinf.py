@@ -5,7 +5,7 @@ import functools
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from flexsym.errors import HinfError
@@ -144,16 +144,22 @@ def test_equalizer_plot_draws_the_flat_line():
 
 @settings(max_examples=25, deadline=None)
 @given(st.integers(2, 9), st.integers(0, 2**32 - 1), st.booleans())
+@example(2, 133, False)      # eigenvalues' real part exactly halfway between two doubles
 def test_arb_eigenvalues_are_enclosed_and_agree_with_mpmath_qr(n, seed, cluster):
     """The certified Arb path of the high-precision eigenvalues against mpmath's QR at 40 digits.
 
     Random real matrices, and ones with a cluster of nearly equal eigenvalues (as in the
     H∞ controllers that cancel lightly damped poles): every mpmath eigenvalue is within
-    1e-25·‖A‖ of an Arb midpoint (the balls are certified; mpmath's QR is not).
+    1e-25·‖A‖ of an Arb ball (compared in 80 digits; the balls are certified, mpmath's QR
+    is not), the balls are that tight, and each complex128 value is the double nearest to
+    its ball's midpoint (ties to even).  The example is a 2 × 2 matrix whose eigenvalues'
+    real part (a + d)/2 lies exactly halfway between two doubles: there the midpoint (not
+    exactly the tie) and mpmath's QR value round to neighbouring doubles, one ulp apart —
+    which is why the comparison with mpmath is made in high precision, not in float64.
     """
     import mpmath
 
-    from flexsym.hinf import _arb_eigvals, _mp_eigvals
+    from flexsym.hinf import _arb_eig_balls, _arb_eigvals, _mp_eigvals
 
     rng = np.random.default_rng(seed)
     A = rng.standard_normal((n, n))
@@ -161,16 +167,24 @@ def test_arb_eigenvalues_are_enclosed_and_agree_with_mpmath_qr(n, seed, cluster)
         Q = rng.standard_normal((n, n))
         D = np.diag(np.r_[np.full(2, -0.1) + 1e-9 * rng.standard_normal(2), rng.standard_normal(n - 2)])
         A = Q @ D @ np.linalg.inv(Q)
+    scale = np.abs(A).sum()
     with mpmath.workdps(40):
         M = mpmath.matrix(A.tolist())
-        arb = _arb_eigvals(M, mpmath.mp.prec)
-        qr = np.array([complex(e) for e in mpmath.eig(M, left=False, right=False)])
-        assert arb is not None
-        np.testing.assert_array_equal(_mp_eigvals(M), arb)
-    scale = np.abs(A).sum()
-    assert len(arb) == n
-    for z in qr:
-        assert np.min(np.abs(arb - z)) <= 1e-25 * scale
+        balls = _arb_eig_balls(M, mpmath.mp.prec)
+        assert balls is not None and len(balls) == n
+        qr = mpmath.eig(M, left=False, right=False)
+        assert max(float(b.rad()) for b in balls) <= 1e-25 * scale
+        got = _arb_eigvals(M, mpmath.mp.prec)
+        np.testing.assert_array_equal(_mp_eigvals(M), got)
+    with mpmath.workdps(80):
+        mids = [mpmath.mpc(mpmath.mpf(b.real.mid().str(80, radius=False)),
+                           mpmath.mpf(b.imag.mid().str(80, radius=False))) for b in balls]
+        for z in qr:
+            assert min(abs(z - m) for m in mids) <= 1e-25 * scale
+        for d, m in zip(got, mids):          # each part the nearest double, ties to even
+            for x, t in ((d.real, m.real), (d.imag, m.imag)):
+                err, half = abs(mpmath.mpf(x) - t), mpmath.mpf(np.spacing(abs(x))) / 2
+                assert err <= half and (err < half or int(np.frexp(x)[0] * 2**53) % 2 == 0)
 
 
 def test_mp_eigvals_falls_back_to_mpmath_when_arb_cannot_isolate(monkeypatch):
