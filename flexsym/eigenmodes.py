@@ -70,6 +70,7 @@ import sympy as sp
 from sympy.core.function import AppliedUndef
 
 from . import _validate
+from .model import _arb_from_mp  # mpmath → exact arb, one home
 from .errors import CertificationError
 from .modes import _two_prod  # Dekker's error-free product, one home
 from .hamilton import first_variation, move_derivatives_off, variation_coefficients
@@ -1746,17 +1747,6 @@ def _certify(P: _Problem, kappa, bits: int):
                 raise CertificationError(f"no sign change around κ = {mpmath.nstr(kappa, 20)}")
             return mid + flint.arb(0, r.mid())
     raise CertificationError(f"could not certify κ = {mpmath.nstr(kappa, 20)} at {bits} bits")
-
-
-def _arb_from_mp(value):
-    """An exact arb from an mpmath number (its binary mantissa and exponent)."""
-    import flint
-
-    if not isinstance(value, mpmath.mpf):
-        with mpmath.workprec(80):      # a float or int converts exactly
-            value = mpmath.mpf(value)
-    man, exp = value.man_exp
-    return flint.arb(flint.fmpz(int(man))) * flint.arb(2) ** int(exp) if man else flint.arb(0)
 
 
 def _certified_count(P: _Problem, kappa: float) -> int:

@@ -265,15 +265,15 @@ def _arb_eigvals(M, prec: int) -> np.ndarray | None:
     """
     import mpmath
 
+    from .model import _arb_to_mpf
+
     balls = _arb_eig_balls(M, prec)
     if balls is None:
         return None
-
-    def mpf(x):   # the arf midpoint exactly; mpmath's complex() rounds it to nearest, ties to even
-        man, exp = x.mid().man_exp()
-        return mpmath.mpf((int(man), int(exp)))
-
-    return np.array([complex(mpmath.mpc(mpf(e.real), mpf(e.imag))) for e in balls])
+    # the midpoints exactly (≤ prec bits); mpmath's complex() rounds to nearest, ties to even
+    with mpmath.workprec(max(int(prec), 53)):
+        return np.array([complex(mpmath.mpc(_arb_to_mpf(e.real), _arb_to_mpf(e.imag)))
+                         for e in balls])
 
 
 def _arb_eig_balls(M, prec: int) -> list | None:
@@ -283,17 +283,12 @@ def _arb_eig_balls(M, prec: int) -> list | None:
     """
     import flint
 
-    def exact(x):
-        sign, man, exp, _ = x._mpf_
-        if not man:
-            return flint.arb(0)
-        v = flint.arb(-int(man) if sign else int(man)) * flint.arb(2) ** int(exp)
-        assert v.is_exact()
-        return v
+    from .model import _arb_from_mp
 
     with flint.ctx.workprec(max(int(prec), 53)):
         try:
-            A = flint.acb_mat([[exact(M[i, j]) for j in range(M.cols)] for i in range(M.rows)])
+            A = flint.acb_mat([[_arb_from_mp(M[i, j]) for j in range(M.cols)]
+                               for i in range(M.rows)])
             E = A.eig(multiple=True)
         except (ValueError, AttributeError, TypeError):   # not isolated; mpc or special entries
             return None

@@ -707,3 +707,21 @@ def _arb_to_mpf(c) -> mpmath.mpf:
     man, exp = c.mid().man_exp()
     return mpmath.ldexp(mpmath.mpf(int(man)), int(exp))
 
+
+def _arb_from_mp(value):
+    """An exact arb from an mpmath number, or a float or int (its binary mantissa and exponent).
+
+    Exact at any flint precision of at least the mantissa's bits (mpmath's working
+    precision for a number it computed).  The sign comes from ``_mpf_``: mpmath's
+    ``man_exp`` gives the mantissa's magnitude.
+    """
+    import flint
+
+    if not isinstance(value, mpmath.mpf):
+        with mpmath.workprec(80):      # a float or int converts exactly
+            value = mpmath.mpf(value)
+    sign, man, exp, _ = value._mpf_
+    if not man:
+        return flint.arb(0)
+    return flint.arb(flint.fmpz(-int(man) if sign else int(man))) * flint.arb(2) ** int(exp)
+

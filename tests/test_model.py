@@ -138,3 +138,20 @@ def test_bad_model_input():
         BEAM.frequency_scaled(0.0)
     with pytest.raises(ValueError, match="beam"):
         BeamModel("beam", 2)
+
+
+@given(st.floats(allow_nan=False, allow_infinity=False, width=64), st.integers(53, 300))
+def test_arb_from_mp_is_exact_with_its_sign(v, prec):
+    """mpmath number -> arb exactly, negative ones included (mpmath's ``man_exp`` drops the
+    sign), and back through the midpoint without change."""
+    import flint
+
+    from flexsym.model import _arb_from_mp, _arb_to_mpf
+
+    with mpmath.workprec(prec), flint.ctx.workprec(prec):
+        x = mpmath.mpf(v) / 3            # a prec-bit mantissa
+        a = _arb_from_mp(x)
+        assert a.is_exact()
+        assert _arb_to_mpf(a) == x
+        assert _arb_from_mp(-x) == -a
+        assert _arb_from_mp(v) == flint.arb(v)
