@@ -746,9 +746,17 @@ def _even_coeffs(p, deg):
 
 def _conv(*ps) -> np.ndarray:
     """:func:`~flexsym.polynomials.polymul` of stripped, finite factors, bit for bit, without
-    its per-factor validation (the residuals below call it ~10⁵ times per design)."""
+    its per-factor validation (the residuals below call it ~10⁵ times per design).
+
+    Like ``polymul``, a product whose leading coefficients underflowed to 0 is stripped
+    before the next factor: ``np.convolve`` sums in an order that depends on which operand
+    is longer, so the length matters for the last bits.
+    """
     out = ps[0]
     for p in ps[1:]:
+        if out[0] == 0.0:
+            nz = np.flatnonzero(out)
+            out = out[nz[0]:] if nz.size else np.zeros(1)
         out = np.convolve(out, p)
     return out
 

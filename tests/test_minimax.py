@@ -322,6 +322,8 @@ _coeffs = st.lists(st.floats(-1e3, 1e3, allow_nan=False, allow_infinity=False), 
 
 @given(_coeffs, _coeffs, _coeffs, _coeffs, _coeffs, st.floats(0.01, 10.0), st.booleans())
 @example([1.0, 2.0], [0.0, 3.0, -1.0], [1.0, 0.5, 0.25], [2.0], [1.0, 1.0], 1.5, True)
+@example([7.0, 0.0], [292.88551764886347, 0.0, 0.0], [2.2250738585072014e-308, 1.0, 0.0], [0.0],
+         [2.2250738585072014e-308, 1.0, 0.0], 1.0, False)   # a product's leading term underflows
 def test_fast_coefficient_residual_is_polyadd_of_polymul(f1, f2, fr, a, b, lam, lead_zero):
     """The solvers' coefficient residual (3.28)/(3.23), formed by raw convolutions and one
     in-place sum, equals polyadd/polymul's (which validate and strip every factor), value for
