@@ -224,3 +224,20 @@ def test_job_after_claims_runs_in_their_task():
     assert pids[0] == pids[1] != os.getpid()
     known = set(reg.load_all())
     assert all(set(ids) <= known for ids in AFTER_CLAIMS.values())
+
+
+def test_workers_run_blas_on_one_thread_unless_the_user_says_otherwise(monkeypatch):
+    """The pool's processes each get one BLAS thread (they already fill every core); a
+    thread count the user set is passed on unchanged, and the parent's environment is
+    restored afterwards."""
+    import os
+
+    probe = [reg.Job(k, os.getenv, (k,)) for k in reg._BLAS_THREADS]
+    monkeypatch.delenv("OPENBLAS_NUM_THREADS", raising=False)
+    monkeypatch.delenv("OMP_NUM_THREADS", raising=False)
+    monkeypatch.setenv("MKL_NUM_THREADS", "3")
+    _, values = reg.run_all([], probe, jobs=2)
+    assert dict(zip(reg._BLAS_THREADS, values)) == {
+        "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "3"}
+    assert "OPENBLAS_NUM_THREADS" not in os.environ and "OMP_NUM_THREADS" not in os.environ
+    assert os.environ["MKL_NUM_THREADS"] == "3"

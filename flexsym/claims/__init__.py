@@ -13,8 +13,10 @@ References
 """
 from __future__ import annotations
 
+import contextlib
 import enum
 import importlib
+import os
 import time
 import traceback
 from dataclasses import asdict, dataclass, field
@@ -300,6 +302,34 @@ def _run_job(job: Job):
         np.seterr(**err)
 
 
+_BLAS_THREADS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+
+
+@contextlib.contextmanager
+def _one_blas_thread():
+    """Environment of the worker processes: BLAS/LAPACK on one thread each.
+
+    The pool already keeps every core busy with a process of its own; a
+    multi-threaded BLAS in each of them (OpenBLAS starts one thread per core
+    and lets them spin while waiting) only competes for the same cores: on the
+    2-core machine a notebook of the full report took 19.4 s beside a busy core with
+    two BLAS threads and 16.6 s with one (``benchmarks/README.md``).  The variables are
+    set while the pool starts its processes (spawned processes inherit them, and so
+    do the kernels they start for notebooks), then restored; a variable the user set
+    is left as it is.
+    """
+    saved = {k: os.environ.get(k) for k in _BLAS_THREADS}
+    for k, v in saved.items():
+        if v is None:
+            os.environ[k] = "1"
+    try:
+        yield
+    finally:
+        for k, v in saved.items():
+            if v is None:
+                os.environ.pop(k, None)
+
+
 def _run_task(task):
     """Worker entry: ``(claim ids, figure_dir, jobs, work)``: the claims, ``work`` on their results, the jobs.
 
@@ -448,7 +478,7 @@ def run_all(claims: Iterable[Claim], extra: Iterable[Job] = (), ctx: ClaimContex
         cost = [sum(expected.get(cid, _DEFAULT_SECONDS) for cid in ids)
                 + sum(extra[j].cost for j in js) for ids, js in plan]
         mp = multiprocessing.get_context("spawn")
-        with cf.ProcessPoolExecutor(max_workers=jobs, mp_context=mp) as pool:
+        with _one_blas_thread(), cf.ProcessPoolExecutor(max_workers=jobs, mp_context=mp) as pool:
             futs = {pool.submit(_run_task, tasks[i]): i for i in _schedule(tasks, cost)}
             for fut in cf.as_completed(futs):
                 ids, js = plan[futs[fut]]
