@@ -3,6 +3,15 @@ from __future__ import annotations
 
 import os
 
+from flexsym.claims import _BLAS_THREADS
+
+if os.environ.get("PYTEST_XDIST_WORKER"):
+    # one worker per core already (-n auto): a multi-threaded BLAS in each only competes
+    # for the same cores (as in flexsym reproduce's pool, flexsym.claims._one_blas_thread);
+    # set before NumPy is first imported, which reads them once
+    for _k in _BLAS_THREADS:
+        os.environ.setdefault(_k, "1")
+
 import mpmath
 import pytest
 from hypothesis import HealthCheck, Phase, settings
