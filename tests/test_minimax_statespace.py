@@ -1,6 +1,7 @@
 """Tests of flexsym.claims.ch3_minimax_statespace (Table 3.3/3.5 state-space columns)."""
 import numpy as np
 import pytest
+from hypothesis import given
 
 from flexsym.claims import ch3_minimax_statespace as m
 
@@ -40,3 +41,29 @@ def test_fit_low_poles_and_instability():
     for p in low:
         assert np.min(np.abs(pert - p)) < 0.5e-2 * np.sqrt(2)
     assert pert.real.max() > 0  # the drop destabilises it, as printed
+
+
+def _acker_cases():
+    from hypothesis import strategies as st
+
+    A, B, C = m._abc(1.0, 1)
+    pair = st.tuples(st.floats(-20.0, -0.01), st.floats(0.0, 30.0))
+    return st.tuples(st.sampled_from([(A, B), (A.T, C.T)]), st.lists(pair, min_size=2, max_size=2))
+
+
+@given(_acker_cases())
+def test_cached_ackermann_is_python_controls_bit_for_bit(case):
+    """The gain from :func:`_ackermann` (python-control's formula with the (A, B) parts formed
+    once) equals ``control.acker``'s bit for bit, for the controller and the observer pair."""
+    import control
+
+    (A, B), pairs = case
+    poles = np.array([complex(a, s * b) for a, b in pairs for s in (1, -1)])
+    K = m._gain(A, B, np.real(np.poly(poles))[1:])
+    ref = np.asarray(control.acker(A, B, np.roots(np.r_[1.0, np.real(np.poly(poles))[1:]])), float)
+    assert K.tobytes() == ref.reshape(1, -1).tobytes()
+
+
+def test_cached_ackermann_rejects_unreachable_pairs():
+    with pytest.raises(ValueError, match="not reachable"):
+        m._gain(np.eye(2), np.array([[1.0], [1.0]]), [1.0, 2.0])

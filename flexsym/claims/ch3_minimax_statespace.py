@@ -52,14 +52,49 @@ def _gain(A, B, coeffs):
     """K with det(sI − A + BK) = sⁿ + c₁sⁿ⁻¹ + … + cₙ: python-control's Ackermann formula.
 
     ``control.acker`` takes the desired eigenvalues; they are the roots of the
-    monic polynomial (complex roots come in conjugate pairs, so K is real).
+    monic polynomial (complex roots come in conjugate pairs, so K is real).  The fit
+    calls this ~23 000 times with the same (A, B): :func:`_ackermann` evaluates
+    ``control.acker`` with what depends on (A, B) alone formed once, bit for bit.
     """
-    import control
-
+    A, B = np.asarray(A, float), np.asarray(B, float)
     c = np.asarray(coeffs, float)
     if c.shape != (A.shape[0],):
         raise ValueError(f"need {A.shape[0]} coefficients, got {c.shape}")
-    return np.asarray(control.acker(A, B, np.roots(np.r_[1.0, c])), float).reshape(1, -1)
+    acker = _ackermann(A.tobytes(), A.shape, B.tobytes(), B.shape)
+    return np.asarray(acker(np.roots(np.r_[1.0, c])), float).reshape(1, -1)
+
+
+@functools.lru_cache(maxsize=8)
+def _ackermann(a: bytes, a_shape, b: bytes, b_shape):
+    """``poles ↦ control.acker(A, B, poles)`` for fixed (A, B), bit for bit.
+
+    ``control.acker`` (python-control 0.10) forms the controllability matrix, checks its
+    rank and the powers Aⁱ on every call; here they are formed once (by the same
+    python-control/NumPy calls), and each call repeats only what depends on the poles, in
+    acker's order of operations: p = Re poly(poles), P(A) = p_n I + p_{n−1}A + … (summed
+    in the same order), K = last row of ctrb⁻¹P(A).  Tested equal to ``control.acker``
+    bit for bit (``tests/test_minimax_statespace.py``).
+    """
+    import control
+
+    A = np.frombuffer(a, float).reshape(a_shape)
+    B = np.frombuffer(b, float).reshape(b_shape)
+    ct = control.ctrb(A, B)
+    if np.linalg.matrix_rank(ct) != A.shape[0]:
+        raise ValueError("System not reachable; pole placement invalid")
+    powers = [np.linalg.matrix_power(A, i) for i in range(A.shape[0] + 1)]
+
+    def acker(poles):
+        p = np.real(np.poly(poles))
+        n = np.size(p)
+        if n != len(powers):
+            raise ValueError(f"need {len(powers) - 1} poles, got {n - 1}")
+        pmat = p[n - 1] * powers[0]
+        for i in range(1, n):
+            pmat = pmat + p[n - i - 1] * powers[i]
+        return np.linalg.solve(ct, pmat)[-1, :]
+
+    return acker
 
 
 @functools.lru_cache(maxsize=None)
