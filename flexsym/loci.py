@@ -759,6 +759,54 @@ def _off_axis_rows(lam: np.ndarray) -> np.ndarray:
                                             | (np.abs(lam.imag) > 1e-9 * np.abs(lam))).any(axis=1)
 
 
+_SIGN_MARGIN = 1e-8
+"""Relative size below which :func:`_on_axis_by_signs` does not trust a float64 sign."""
+
+
+def _on_axis_by_signs(fam: PlantFamily, xs: np.ndarray) -> np.ndarray:
+    """Rows of ``xs`` where the signs of the secular form at its poles put every zero on the jω-axis.
+
+    With poles −w_1 > −w_2 > … of f(μ) = c + Σ g_i w_i/(μ + w_i) (w_i > 0 increasing,
+    μ = λ + σ), f tends to sign(g_i)·∞ just right of −w_i and to −sign(g_i)·∞ just left
+    of it, to c at −∞, and takes the value f(σ) at λ = 0.  Each of the intervals
+    (−∞, −w_n), (−w_{i+1}, −w_i), (−w_1, σ) whose ends have opposite signs holds a real
+    zero: where that makes as many zeros as the family has (``degree``), all of them
+    are real with λ < 0, simple and separated by the poles — on the jω-axis (s = ±j√−λ).
+    The converse is not claimed (two zeros may share an interval): the other rows
+    need the eigenvalues.  A float64 test, as the eigenvalue scan is: a row counts only
+    if every sign it uses is larger than 1e-8 of the scale of its terms, so a gain at a
+    node or Σ K_i ≈ 1 leaves it to the eigenvalues.  O(n) per position against the
+    eigensolver's O(n³).
+    """
+    xs = np.asarray(xs, float)
+    w = np.asarray(fam.w, float)
+    if w.size == 0 or w.size != fam.degree or not (np.all(w > 0) and np.all(np.diff(w) > 0)):
+        return np.zeros(xs.shape, bool)
+    c, g = fam.secular(xs)
+    c, g = np.asarray(c, float), np.asarray(g, float)
+    f0 = c + (g * (w / (fam.shift + w))).sum(axis=-1)
+    scale = np.abs(c) + np.abs(g).sum(axis=-1)
+    with np.errstate(invalid="ignore"):
+        sure = (np.abs(g) > _SIGN_MARGIN * np.abs(g).max(axis=-1, keepdims=True)).all(axis=-1) \
+            & (np.abs(c) > _SIGN_MARGIN * scale) & (np.abs(f0) > _SIGN_MARGIN * scale) \
+            & np.isfinite(scale)
+    sg = np.sign(g)
+    count = (np.sign(c) == sg[..., -1]).astype(int)              # (−∞, −w_n)
+    count += (sg[..., 1:] == sg[..., :-1]).sum(axis=-1)            # (−w_{i+1}, −w_i)
+    count += (sg[..., 0] != np.sign(f0))                            # (−w_1, σ): λ < 0
+    return sure & (count == w.size)
+
+
+def _off_axis_scan(fam: PlantFamily, xs: np.ndarray) -> np.ndarray:
+    """:func:`_off_axis_rows` of ``fam.approx(xs)``, the eigenvalues computed only for the rows
+    :func:`_on_axis_by_signs` leaves undecided (the others are on the axis)."""
+    flagged = np.zeros(xs.shape, bool)
+    rest = ~_on_axis_by_signs(fam, xs)
+    if rest.any():
+        flagged[rest] = _off_axis_rows(fam.approx(xs[rest]))
+    return flagged
+
+
 def nmp_onset(beam: Beam | PlantFamily, n: int | None = None,
               grid: int | None = None) -> Event | None:
     """First x at which a non-minimum-phase zero appears (None if never on [0, L]).
@@ -817,8 +865,7 @@ def nmp_onset(beam: Beam | PlantFamily, n: int | None = None,
     top = min(fam.length, ups[0].xf * (1 + 1e-9)) if ups else fam.length
     xs = np.linspace(0, top, grid)
     xs = xs[~fam.vanishes(xs)]  # a family may vanish identically at an end (no zeros there)
-    lam = fam.approx(xs)
-    idx = np.nonzero(_off_axis_rows(lam))[0]
+    idx = np.nonzero(_off_axis_scan(fam, xs))[0]
     if idx.size == 0:
         return None
 

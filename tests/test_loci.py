@@ -3,6 +3,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from flexsym.exact import exact_first_nmp_zero
 from flexsym.loci import (
@@ -209,3 +211,79 @@ def test_nmp_onset_near_infinity_prebisection_is_the_certified_bracket(n, monkey
     assert "through ∞" in fast.detail and fast.certified
     assert (fast.xf, fast.detail) == (ref.xf, ref.detail)
     assert n_fast == 4 < len(calls)
+
+
+class _Secular:
+    """A stand-in family: one row of the secular form c + Σ g_i w_i/(μ + w_i), μ = λ + σ."""
+
+    def __init__(self, w, g, c, shift):
+        self.w, self.degree, self.shift = np.asarray(w, float), len(w), float(shift)
+        self._g, self._c = np.asarray(g, float), float(c)
+
+    def secular(self, xs):
+        return np.full(np.shape(xs), self._c), np.broadcast_to(self._g, np.shape(xs) + self._g.shape)
+
+
+@st.composite
+def _secular_rows(draw):
+    n = draw(st.integers(1, 7))
+    gaps = draw(st.lists(st.floats(0.05, 20.0), min_size=n, max_size=n))
+    w = np.cumsum(gaps)
+    mags = draw(st.lists(st.floats(1e-3, 3.0), min_size=n, max_size=n))
+    # mostly one sign, as a sensor near the base gives; sometimes mixed
+    flip = draw(st.lists(st.booleans(), min_size=n, max_size=n)) if draw(st.booleans()) else [False] * n
+    g = np.array([-m if f else m for m, f in zip(mags, flip)])
+    c = draw(st.floats(-3.0, 3.0).filter(lambda v: abs(v) > 1e-3))
+    shift = draw(st.sampled_from([0.0, 0.0, 0.5, 3.0]))
+    return w, g, c, shift
+
+
+@given(_secular_rows())
+def test_sign_count_proves_only_zeros_on_the_axis(row):
+    """Where the signs at the poles account for every zero (:func:`_on_axis_by_signs`), the zeros
+    of the secular numerator — roots in 40 digits — are real with λ = μ − σ < 0, one between
+    consecutive poles: the NMP scan may skip the eigenvalues there."""
+    import mpmath
+
+    from flexsym.loci import _on_axis_by_signs
+
+    w, g, c, shift = row
+    proven = bool(_on_axis_by_signs(_Secular(w, g, c, shift), np.zeros(1))[0])
+    with mpmath.workdps(40):
+        mu = mpmath.mpf
+        poly = [mu(c)]
+        for wi in w:           # c Π(μ + w_i)
+            poly = [a + b for a, b in zip(poly + [0], [0] + [p * mu(wi) for p in poly])]
+        for i, (wi, gi) in enumerate(zip(w, g)):   # + g_i w_i Π_{j≠i}(μ + w_j)
+            term = [mu(gi) * mu(wi)]
+            for j, wj in enumerate(w):
+                if j != i:
+                    term = [a + b for a, b in zip(term + [0], [0] + [p * mu(wj) for p in term])]
+            poly = [a + b for a, b in zip(poly, [0] * (len(poly) - len(term)) + term)]
+        roots = mpmath.polyroots(poly, maxsteps=200, extraprec=200)
+        on_axis = all(abs(mpmath.im(r)) <= mpmath.mpf(10) ** -25 * abs(r) and mpmath.re(r) < shift
+                      for r in roots)
+    if proven:
+        assert on_axis, (w, g, c, shift, roots)
+        mus = sorted(float(mpmath.re(r)) for r in roots)
+        # simple and separated: a pole between any two consecutive zeros
+        assert all(((-w > a) & (-w < b)).any() for a, b in zip(mus, mus[1:]))
+    if len(w) == 1 and on_axis:
+        m0 = float(mpmath.re(roots[0]))
+        if abs(m0 + w[0]) > 1e-6 * w[0] and abs(m0 - shift) > 1e-6 * (1 + abs(m0)):
+            assert proven      # one zero: then the sign count is also necessary
+
+
+def test_nmp_scan_skips_only_rows_the_eigenvalues_put_on_the_axis():
+    """On the 3 ft beam the sign count decides nearly every row before the onset, and never a row
+    the float64 eigenvalues flag."""
+    from flexsym.loci import _family_of, _off_axis_rows, _on_axis_by_signs
+
+    for n in (3, 12):
+        fam = _family_of(BEAM, n)
+        xs = np.linspace(0.0, BEAM.length, 301)[1:]
+        proven = _on_axis_by_signs(fam, xs)
+        flagged = _off_axis_rows(fam.approx(xs))
+        assert proven.any() and not (proven & flagged).any()
+        for x in xs[proven][:: max(1, proven.sum() // 4)]:
+            assert fam.zeros(float(x)).kinds()["imaginary-axis"] == n
