@@ -204,7 +204,9 @@ def derive_structure_transfer_function(structure: Structure) -> ExactStructureDe
     ...       _mt: sp.Rational(1, 5), _Jt: sp.Rational(1, 7)}
     >>> ode = (_EI * W.diff(_x, 4) + _rho * s2 * W).subs(at).subs(_x, sp.Rational(3, 10))
     >>> bc = (_EI * W.diff(_x, 2) - _Jb * s2 * W.diff(_x) + 1).subs(at).subs(_x, 0)
-    >>> [abs(sp.N(e, 30, maxn=40)) < 1e-25 for e in (ode, bc, W.subs(at).subs(_x, 0))]
+    >>> import mpmath
+    >>> with mpmath.workdps(50):      # 50 digits: each would be ~1e-50 if it vanishes
+    ...     [abs(sp.lambdify([], e, "mpmath")()) < 1e-25 for e in (ode, bc, W.subs(at).subs(_x, 0))]
     [True, True, True]
     """
     return _derive(*_configuration(structure))

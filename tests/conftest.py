@@ -41,10 +41,14 @@ def ch2_report(tmp_path_factory):
     """``flexsym reproduce --only CH2`` run once per session: (exit code, output directory).
 
     tests/test_claims.py and tests/test_report_html.py read the same report (nothing
-    writes into it), so the Chapter II claims are computed once, not once per file.
+    writes into it), so the Chapter II claims are computed once, not once per file (once
+    per pytest-xdist worker).  In one process (``--jobs 1``): the xdist workers already
+    fill the cores, and a pool of its own would only add its start-up (alone on the
+    machine: 21.8 s CPU with one process, 28.8 s with two).  That the report does not
+    depend on ``--jobs`` is ``test_deterministic_output``'s check.
     """
     from flexsym.cli import main
 
     out = tmp_path_factory.mktemp("ch2_report")
-    rc = main(["reproduce", "--only", "CH2", "--out", str(out), "--quiet"])
+    rc = main(["reproduce", "--only", "CH2", "--out", str(out), "--quiet", "--jobs", "1"])
     return rc, out
