@@ -255,7 +255,7 @@ def derive_modes() -> ModeDerivation:
     fourth_bc = phi.diff(x, 3).subs(x, L)
     steps.append(("Fourth condition φ'''(L)", fourth_bc))
     # normalisation and Phi
-    norm = sp.integrate(sp.expand(phi**2), (x, 0, L)) / L
+    norm = _one_square_form(sp.integrate(sp.expand(phi**2), (x, 0, L))) / L
     steps.append(("(1/L)∫φ² dx", norm))
     Phi_expr = sp.integrate(phi, (x, 0, L)) / L
     steps.append(("Φ = (1/L)∫φ dx (2.21)", Phi_expr))
@@ -278,6 +278,36 @@ def derive_modes() -> ModeDerivation:
     return ModeDerivation(steps=steps, general_solution=general, boundary_matrix=Mb,
                           determinant=det, characteristic=char, mode_shape=phi,
                           normalisation=norm, Phi=Phi_expr, checks=checks)
+
+
+def _one_square_form(e: sp.Expr) -> sp.Expr:
+    """``e`` with sinh(a)^m → sinh(a)^(m mod 2)(cosh(a)² − 1)^(m div 2), likewise sin² → 1 − cos², expanded.
+
+    SymPy's ``integrate`` takes ∫ sinh(kx)cosh(kx) dx as sinh²(kx)/(2k) or as cosh²(kx)/(2k)
+    depending on the order it meets the terms in, which follows the process's hash seed: the
+    same definite integral came out in two forms (1145 or 1233 operations), so the
+    derivation's LaTeX changed from run to run.  Reduced modulo sinh² = cosh² − 1 and
+    sin² = 1 − cos² the form is one (a polynomial in sinh and sin of degree ≤ 1 over the
+    cosines), and shorter (307 operations); equal to ``e`` identically.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> a = sp.Symbol("a")
+    >>> _one_square_form(sp.sinh(a)**3 + sp.sin(a)**2)
+    -cos(a)**2 + sinh(a)*cosh(a)**2 - sinh(a) + 1
+    >>> _one_square_form(sp.sinh(a)**2 / 2) == _one_square_form((sp.cosh(a)**2 - 1) / 2)
+    True
+    """
+    import sympy as sp
+
+    rep = {}
+    for p in e.atoms(sp.Pow):
+        if p.exp.is_Integer and p.exp >= 2 and isinstance(p.base, (sp.sinh, sp.sin)):
+            m, arg = int(p.exp), p.base.args[0]
+            square = sp.cosh(arg)**2 - 1 if isinstance(p.base, sp.sinh) else 1 - sp.cos(arg)**2
+            rep[p] = p.base**(m % 2) * square**(m // 2)
+    return sp.expand(e.xreplace(rep))
 
 
 def _vanishes_at_kL(char: sp.Expr, count: int = 5) -> bool:

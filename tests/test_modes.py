@@ -6,6 +6,7 @@ import hashlib
 import inspect
 import json
 import math
+import os
 from fractions import Fraction
 
 import flint
@@ -411,3 +412,19 @@ def test_mode_shapes_is_mode_shape_of_every_mode(n, L, ts):
     ref = np.stack([mode_shape(i, x, L) for i in range(1, n + 1)], axis=-1)
     assert np.array_equal(mode_shapes(n, x, L), ref)
     assert np.array_equal(mode_shapes(n, float(x[0]), L), ref[0])
+
+
+@pytest.mark.slow
+def test_derivation_steps_do_not_depend_on_the_hash_seed():
+    """Every step of :func:`derive_modes` is the same expression under two hash seeds (SymPy's
+    integrator chose sinh² or cosh² − 1 by the seed before ``_one_square_form``)."""
+    import subprocess
+    import sys
+
+    code = ("import hashlib, sympy as sp\n"
+            "from flexsym.modes import derive_modes\n"
+            "print(hashlib.sha256(''.join(sp.srepr(o) for _, o in derive_modes().steps)"
+            ".encode()).hexdigest())\n")
+    outs = {subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
+                           env={**os.environ, "PYTHONHASHSEED": seed}).stdout for seed in ("0", "1")}
+    assert len(outs) == 1, outs
