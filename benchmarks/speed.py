@@ -43,14 +43,15 @@ import argparse
 import datetime
 import hashlib
 import json
-import tempfile
 import os
 import platform
 import re
 import resource
+import shutil
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -74,10 +75,17 @@ def _load() -> list[float]:
     return [round(v, 2) for v in os.getloadavg()]
 
 
+_PYCACHE: list[str] = []
+"""A private bytecode cache for the children when the environment forbids writing one."""
+
+
 def _env(root: Path) -> dict[str, str]:
     env = dict(os.environ)
     old = env.get("PYTHONPATH")
     env["PYTHONPATH"] = str(root) + (os.pathsep + old if old else "")
+    if _PYCACHE:  # PYTHONDONTWRITEBYTECODE is set here: cache in a temporary directory instead
+        env.pop("PYTHONDONTWRITEBYTECODE", None)
+        env["PYTHONPYCACHEPREFIX"] = _PYCACHE[0]
     return env
 
 
@@ -243,15 +251,27 @@ def main(argv: list[str] | None = None) -> int:
 
     result: dict = {"date": datetime.date.today().isoformat(), "root": str(root),
                     "revision": _revision(root), "versions": _versions(),
-                    "bytecode": "not written (PYTHONDONTWRITEBYTECODE set)"
-                    if os.environ.get("PYTHONDONTWRITEBYTECODE") else "cached as usual",
+                    "bytecode": "cached in a temporary PYTHONPYCACHEPREFIX (the environment sets "
+                    "PYTHONDONTWRITEBYTECODE)" if os.environ.get("PYTHONDONTWRITEBYTECODE")
+                    else "cached as usual",
                     "cpu_count": os.cpu_count(), "load_at_start": _load()}
-    # warm the bytecode caches so that no run below pays for compiling
-    _run(_flexsym(["modes", "--count", "1"]), root)
-    result["modes"] = bench_modes(root)
-    result["reproduce"] = bench_reproduce(root) if args.reproduce else None
-    result["startup"] = bench_startup(root, args.repeat)
-    result["tests"] = None if args.skip_tests else bench_tests(root)
+    if os.environ.get("PYTHONDONTWRITEBYTECODE"):
+        # an installed package runs from bytecode compiled once (by pip, or by its first run);
+        # without a cache every run below would compile flexsym's modules again (~40 ms each
+        # start-up, measured 2026-12-15)
+        _PYCACHE.append(tempfile.mkdtemp(prefix="flexsym-speed-pyc-"))
+    try:
+        # warm the bytecode caches so that no run below pays for compiling
+        _run(_flexsym(["modes", "--count", "1"]), root)
+        for startup_args in STARTUP_ARGS.values():
+            _run(_flexsym(startup_args), root)
+        result["modes"] = bench_modes(root)
+        result["reproduce"] = bench_reproduce(root) if args.reproduce else None
+        result["startup"] = bench_startup(root, args.repeat)
+        result["tests"] = None if args.skip_tests else bench_tests(root)
+    finally:
+        for d in _PYCACHE:
+            shutil.rmtree(d, ignore_errors=True)
     result["load_at_end"] = _load()
 
     r = result
