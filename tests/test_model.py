@@ -77,7 +77,9 @@ def test_transfer_function_equals_matrix_formula(x, w, sigma_):
     P = m.transfer_function(x)
     G = m.state_space([x])
     scale = max(1.0, abs(direct))
-    assert abs(P(s) - direct) <= 1e-9 * scale
+    # warn_infinite=False: python-control would otherwise evaluate under np.errstate(all="warn")
+    # and report harmless underflow in its polyval; an infinite value fails the comparison anyway
+    assert abs(P(s, warn_infinite=False) - direct) <= 1e-9 * scale
     g = G(s)
     g = g[0, 0] if np.ndim(g) else g
     assert abs(g - direct) <= 1e-9 * scale
