@@ -35,6 +35,7 @@ import numpy as np
 
 from .errors import AssumptionError, FlexsymError
 from .polynomials import _adjoint_of as _adj
+from .polynomials import _stripped
 from .polynomials import (
     AXIS_TOL,
     adjoint,
@@ -754,10 +755,7 @@ def _conv(*ps) -> np.ndarray:
     """
     out = ps[0]
     for p in ps[1:]:
-        if out[0] == 0.0:
-            nz = np.flatnonzero(out)
-            out = out[nz[0]:] if nz.size else np.zeros(1)
-        out = np.convolve(out, p)
+        out = np.convolve(_stripped(out), p)
     return out
 
 

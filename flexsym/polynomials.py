@@ -85,10 +85,18 @@ def as_poly(p) -> np.ndarray:
         raise ValueError("a polynomial is a non-empty 1-D coefficient sequence")
     if not np.isfinite(a).all():
         raise ValueError("polynomial coefficients must be finite")
+    return _stripped(a).copy()
+
+
+def _stripped(a: np.ndarray) -> np.ndarray:
+    """``a`` (1-D, non-empty) without its leading zeros, ``[0.]`` if all vanish; no checks, no copy.
+
+    The one place :func:`as_poly`, :func:`polymul` and the minimax residuals' ``_conv`` strip.
+    """
     if a[0] != 0.0:  # the common case, without searching for the first nonzero
-        return a.copy()
+        return a
     nz = np.flatnonzero(a)
-    return a[nz[0]:].copy() if nz.size else np.zeros(1)
+    return a[nz[0]:] if nz.size else np.zeros(1)
 
 
 def adjoint(p) -> np.ndarray:
@@ -154,10 +162,7 @@ def polymul(*ps) -> np.ndarray:
     # coefficients vanished (a zero factor, underflow) is stripped as poly1d strips it
     out = np.ones(1)
     for p in ps:
-        if out[0] == 0.0:
-            nz = np.flatnonzero(out)
-            out = out[nz[0]:] if nz.size else np.zeros(1)
-        out = np.convolve(out, as_poly(p))
+        out = np.convolve(_stripped(out), as_poly(p))
     return out
 
 
