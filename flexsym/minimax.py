@@ -28,6 +28,7 @@ References
 """
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 from typing import NamedTuple
 
@@ -565,9 +566,12 @@ def _Z(s, NV, DV, NW, DW, sigma, rho, chi):
 
 def _Z_at(s, nv, dv, nw, dw, sigma, rho, chi):
     """:func:`_Z` with the weights' values nv, dv, nw, dw at ``s`` given (a solver's fixed points)."""
-    c = np.polyval(chi, s)
-    return (np.abs(nv * np.polyval(sigma, s) / (dv * c)) ** 2
-            + np.abs(nw * np.polyval(rho, s) / (dw * c)) ** 2)
+    return _Z_at_values(nv, dv, nw, dw, np.polyval(sigma, s), np.polyval(rho, s), np.polyval(chi, s))
+
+
+def _Z_at_values(nv, dv, nw, dw, sv, rv, c):
+    """:func:`_Z_at` from the values of σ, ρ, χ (rows of values: one row per compensator)."""
+    return np.abs(nv * sv / (dv * c)) ** 2 + np.abs(nw * rv / (dw * c)) ** 2
 
 
 def _frequency_band(Psi, Phi, w: Weights) -> tuple[float, float]:
@@ -778,15 +782,71 @@ def _even_residual(deg: int, plus, minus) -> np.ndarray:
     return _even_coeffs(tot, deg)
 
 
-def _solve(fun, x0, max_nfev):
+def _polyvals(polys, x) -> np.ndarray:
+    """``np.array([np.polyval(p, x) for p in polys])`` bit for bit, in one Horner sweep.
+
+    ``x`` is 1-D.  The coefficient arrays are padded on the left with zeros to a common
+    length.  Through the padding Horner's step y ← y·x + 0 keeps y = +0 exactly (x finite),
+    the state ``np.polyval`` starts from, so from its first coefficient on each row runs
+    ``np.polyval``'s operations in its order, and each operation's inner loop runs along the
+    points with unit strides as in ``np.polyval`` — which matters: NumPy multiplies complex
+    arrays with fused multiply-adds on that path and without them on strided ones, so the
+    last bit depends on the layout.  A single point (where the rows would become the inner
+    loop) is evaluated row by row.  A Hypothesis test compares every row bit for bit.
+    """
+    if x.ndim != 1 or x.size < 2:
+        return np.array([np.polyval(p, x) for p in polys])
+    L = max(p.size for p in polys)
+    P = np.zeros((len(polys), L))
+    for i, p in enumerate(polys):
+        P[i, L - p.size:] = p
+    y = np.zeros((len(polys),) + x.shape, dtype=np.result_type(x, P))
+    for k in range(L):
+        y = y * x + P[:, k:k + 1]
+    return y
+
+
+@functools.cache
+def _has_workers() -> bool:
+    """scipy ≥ 1.16: ``least_squares`` takes ``workers``, the map of its finite differences."""
+    import inspect
+
+    from scipy.optimize import least_squares
+    return "workers" in inspect.signature(least_squares).parameters
+
+
+class _BatchMap:
+    """A ``workers`` map for ``least_squares``'s finite differences that evaluates the
+    residual at all the points of a Jacobian at once.
+
+    ``batch(X)`` returns the residuals of the rows of ``X``, each bit for bit the residual
+    function's value at that row (the solvers' ``fun``, which the map is handed wrapped and
+    does not call), so the iterates are those of the sequential differences.
+    """
+
+    def __init__(self, batch):
+        self.batch = batch
+
+    def __call__(self, _fun, xs):
+        return list(self.batch(np.array(list(xs), dtype=float)))
+
+
+def _solve(fun, x0, max_nfev, batch=None):
+    """Levenberg–Marquardt (MINPACK through scipy) on ``fun``; ``batch`` (rows of a 2-D array
+    ↦ their residuals, bit for bit ``fun``'s) evaluates each finite-difference Jacobian."""
     from scipy.optimize import least_squares
 
+    extra = {"workers": _BatchMap(lambda X: _finite_or(batch(X), 1e6))} \
+        if batch is not None and _has_workers() else {}
     with np.errstate(all="ignore"):
         def safe(x):
-            r = fun(x)
-            return np.where(np.isfinite(r), r, 1e6)
+            return _finite_or(fun(x), 1e6)
         return least_squares(safe, np.asarray(x0, float), method="lm", xtol=1e-15, ftol=1e-15,
-                             gtol=1e-15, max_nfev=max_nfev)
+                             gtol=1e-15, max_nfev=max_nfev, **extra)
+
+
+def _finite_or(r, value):
+    return np.where(np.isfinite(r), r, value)
 
 
 def _points(Psi, Phi, w, k):
@@ -887,7 +947,14 @@ def minimax_parametrized(num, den, weights: Weights, x0, *, form: str = "remark2
                                   x[-1] ** 2 * _conv(FR, chi, _adj(chi)))
         return _Z_at(pts, *at_pts, sigma, rho, chi) / x[-1] ** 2 - 1.0
 
-    sol = _solve(fun, x0, max_nfev)
+    def batch(X):   # fun's rows at once ("points"): the polynomials' values in one sweep
+        parts = [unpack(x) for x in X]
+        Y = _polyvals([p for sigma, rho, chi in parts for p in (chi, sigma, rho)], pts)
+        Y = Y.reshape(len(parts), 3, pts.size)
+        lam2 = np.array([[x[-1] ** 2] for x in X])
+        return _Z_at_values(*at_pts, Y[:, 1], Y[:, 2], Y[:, 0]) / lam2 - 1.0
+
+    sol = _solve(fun, x0, max_nfev, batch=None if equations == "coefficients" else batch)
     sigma, rho, _ = unpack(sol.x)
     return _finish(Psi, Phi, weights, sigma, rho, sol.x[-1], f"parametrization ({form})", sol)
 
@@ -1008,16 +1075,29 @@ def minimax_direct(num, den, weights: Weights, x0, *, max_nfev: int = 4000,
             return _even_residual(2 * (t + z - 1),
                                   (_conv(AA, theta, _adj(theta)), _conv(BB, xi, _adj(xi))),
                                   x[-1] ** 2 * _conv(chi, _adj(chi)))
-        c = np.polyval(chi, pts)
-        return (np.abs(A_pts * np.polyval(theta, pts) / c) ** 2
-                + np.abs(B_pts * np.polyval(xi, pts) / c) ** 2) / x[-1] ** 2 - 1.0
+        return _direct_values(A_pts, B_pts, np.polyval(theta, pts), np.polyval(xi, pts),
+                              np.polyval(chi, pts)) / x[-1] ** 2 - 1.0
 
-    sol = _solve(fun, x0, max_nfev)
+    def batch(X):   # fun's rows at once ("points"): the polynomials' values in one sweep
+        polys = []
+        for x in X:
+            theta, xi = parts(x)
+            polys += [polyadd(polymul(C1, theta), polymul(C2, xi)), theta, xi]
+        Y = _polyvals(polys, pts).reshape(len(X), 3, pts.size)
+        lam2 = np.array([[x[-1] ** 2] for x in X])
+        return _direct_values(A_pts, B_pts, Y[:, 1], Y[:, 2], Y[:, 0]) / lam2 - 1.0
+
+    sol = _solve(fun, x0, max_nfev, batch=None if equations == "coefficients" else batch)
     theta, xi = parts(sol.x)
     sigma = polymul(Psi_m, b1p, theta)
     rho = polymul(Phi_m, b2p, xi)
     lead = sigma[0]
     return _finish(Psi, Phi, weights, sigma / lead, rho / lead, sol.x[-1], "direct", sol)
+
+
+def _direct_values(A_pts, B_pts, th, xi, c):
+    """|Aθ/χ|² + |Bξ/χ|² of (3.23) from the values of θ, ξ, χ (rows: one per unknown vector)."""
+    return np.abs(A_pts * th / c) ** 2 + np.abs(B_pts * xi / c) ** 2
 
 
 def minimax_design(num, den, weights: Weights, *, starts: int = 50, seed: int = 0,
@@ -1426,6 +1506,15 @@ def _lm(G: _General, x0, pts, max_nfev: int):
     """Levenberg–Marquardt on (Z(jω_k) − λ²)/(Z(jω_k) + λ²) = 0, unknowns (χ parameters, log λ²)."""
     from scipy.optimize import least_squares
 
+    fun, batch = _lm_residuals(G, pts)
+    extra = {"workers": _BatchMap(batch)} if _has_workers() else {}
+    return least_squares(fun, np.asarray(x0, float), method="lm", xtol=1e-15, ftol=1e-15,
+                         gtol=1e-15, max_nfev=max_nfev, **extra)
+
+
+def _lm_residuals(G: _General, pts):
+    """The residual of :func:`_lm` at one unknown vector, and at the rows of a 2-D array
+    (bit for bit the same values, the polynomials evaluated in one sweep)."""
     N = G.N
     n1, n2 = np.abs(np.polyval(G.N1, pts)) ** 2, np.abs(np.polyval(G.N2, pts)) ** 2
 
@@ -1442,8 +1531,27 @@ def _lm(G: _General, x0, pts, max_nfev: int):
             r = (Z - l2) / (Z + l2)
         return np.where(np.isfinite(r), r, 1.0)
 
-    return least_squares(fun, np.asarray(x0, float), method="lm", xtol=1e-15, ftol=1e-15,
-                         gtol=1e-15, max_nfev=max_nfev)
+    def batch(X):
+        out = np.ones((len(X), pts.size))
+        rows, polys = [], []
+        with np.errstate(all="ignore"):
+            for i, x in enumerate(X):
+                try:
+                    chi = _chi_from(x[:-1], N)
+                    sig, rho = G.dioph(chi)
+                except (ValueError, np.linalg.LinAlgError, FloatingPointError):
+                    continue   # fun's ones
+                rows.append(i)
+                polys += [sig, rho, chi]
+            if rows:
+                Y = _polyvals(polys, pts).reshape(len(rows), 3, pts.size)
+                Z = (n1 * np.abs(Y[:, 0]) ** 2 + n2 * np.abs(Y[:, 1]) ** 2) / np.abs(Y[:, 2]) ** 2
+                l2 = np.array([[np.exp(np.clip(X[i][-1], -600.0, 600.0))] for i in rows])
+                r = (Z - l2) / (Z + l2)
+                out[rows] = np.where(np.isfinite(r), r, 1.0)
+        return out
+
+    return fun, batch
 
 
 def _with_lambda(G: _General, x, band) -> np.ndarray:

@@ -342,3 +342,103 @@ def test_fast_coefficient_residual_is_polyadd_of_polymul(f1, f2, fr, a, b, lam, 
     got = _even_residual(deg, (_conv(f1, a, _adj(a)), _conv(f2, bs, _adj(bs))),
                          lam**2 * _conv(fr, chi, _adj(chi)))
     assert np.array_equal(got, ref)
+
+
+_poly = st.lists(st.floats(-1e6, 1e6, allow_nan=False, allow_infinity=False), min_size=1,
+                 max_size=10)
+_point = st.complex_numbers(max_magnitude=1e3, allow_nan=False, allow_infinity=False)
+
+
+@given(st.lists(st.tuples(st.integers(0, 3), _poly), min_size=1, max_size=6),
+       st.lists(_point, min_size=1, max_size=12), st.booleans())
+@example([(2, [0.0]), (0, [-0.0, 1.0])], [0j, -1j, -2.0 + 0j], False)   # zeros, signed zeros
+def test_polyvals_is_polyval_bit_for_bit(polys, points, real):
+    """One Horner sweep over left-padded coefficient rows gives each polynomial's
+    ``np.polyval`` values bit for bit (signs of zero included), leading zeros of its own too."""
+    from flexsym.minimax import _polyvals
+
+    x = np.array([p.real for p in points]) if real else np.array(points)
+    ps = [np.concatenate([np.zeros(lead), p]) for lead, p in polys]
+    got = _polyvals(ps, x)
+    for row, p in zip(got, ps):
+        assert row.tobytes() == np.polyval(p, x).tobytes()
+
+
+def _captured_residuals(solver, *args, **kw):
+    """(fun, batch) that ``solver`` hands to ``minimax._solve`` (one solver step taken)."""
+    import flexsym.minimax as mm
+
+    seen = {}
+    real = mm._solve
+
+    def spy(fun, x0, max_nfev, batch=None):
+        seen.update(fun=fun, batch=batch)
+        return real(fun, x0, 1, batch)
+
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(mm, "_solve", spy)
+        solver(*args, **kw)
+    return seen["fun"], seen["batch"]
+
+
+def _example_3_3():
+    from flexsym.minimax import flexible_weights
+    from flexsym.thesis.printed import P4_EXAMPLE_3_3
+
+    num, den = np.array(P4_EXAMPLE_3_3.num), np.array(P4_EXAMPLE_3_3.den)
+    return num, den, flexible_weights(num, den, 0.5, 0.1)
+
+
+def _rows_match(fun, batch, X):
+    """batch(X)'s rows are fun's values bit for bit; a row where fun raises makes batch raise
+    (floating-point warnings ignored, as the solvers ignore them)."""
+    with np.errstate(all="ignore"):
+        try:
+            ref = [fun(x) for x in X]
+        except ValueError:
+            with pytest.raises(ValueError):
+                batch(X)
+            return
+        got = batch(X)
+    assert got.shape == (len(X), ref[0].size)
+    for g, r in zip(got, ref):
+        assert g.tobytes() == r.tobytes()
+
+
+_rows = st.integers(1, 9).flatmap(lambda k: st.lists(
+    st.lists(st.floats(-6.0, 6.0, allow_nan=False), min_size=8, max_size=8), min_size=k, max_size=k))
+
+
+@settings(max_examples=40, deadline=None)
+@given(_rows, st.floats(-3.0, 3.0))
+def test_batched_residuals_are_the_solvers_residuals(rows, scale):
+    """The residuals the finite-difference Jacobians evaluate in one batch (``workers`` map)
+    are the solvers' residual functions row for row, bit for bit — for the direct method and
+    the parametrization (Example 3.3, "points") and the general method's LM (mixed
+    sensitivity) — so the iterates are those of column-by-column differences.  Rows span
+    overflowing χ and ill-conditioned unknowns (``scale`` up to 10³)."""
+    from flexsym.minimax import _General, _lm_residuals, minimax_direct, minimax_parametrized
+
+    num, den, w = _example_3_3()
+    X = np.array(rows) * 10.0 ** scale
+    fun, batch = _captured_residuals(minimax_direct, num, den, w, np.ones(8), max_nfev=2)
+    _rows_match(fun, batch, X)
+    fun, batch = _captured_residuals(minimax_parametrized, num, den, w, np.r_[np.ones(7), 0.3],
+                                     max_nfev=2)
+    _rows_match(fun, batch, X)
+    G = _General(num, den, w, "T")
+    lo, hi = G.band()
+    pts = 1j * np.logspace(np.log10(lo), np.log10(hi), 2 * (G.N + 1)) * 1.0137
+    fun, batch = _lm_residuals(G, pts)
+    Xg = np.resize(X, (len(X), G.N + 1))
+    _rows_match(fun, batch, Xg)
+
+
+def test_coefficient_equations_are_not_batched():
+    """The "coefficients" residuals are not batched (their convolutions are per row anyway)."""
+    from flexsym.minimax import minimax_parametrized
+
+    num, den, w = _example_3_3()
+    _fun, batch = _captured_residuals(minimax_parametrized, num, den, w, np.r_[np.ones(7), 0.3],
+                                      max_nfev=2, equations="coefficients")
+    assert batch is None
