@@ -139,6 +139,11 @@ class TransferFunctionDerivation:
         ``back_substitution`` (A·adj(A)F − det(A)·F = 0), ``det_nonzero``,
         ``lowest_terms`` (the gcd is 1) and ``reduced_is_numerator_over_det``
         (so the reduced fraction is (numerator, det) itself, up to a common sign).
+
+    The derivation is done in the polynomial ring; ``adjugate_F``, ``det``, ``numerator``
+    and the reduced pair are SymPy expressions made from it when first read (at n = 9
+    making them is half the derivation's time, and the recursion check only compares
+    in the ring: :meth:`numerator_equals`).
     """
 
     n: int
@@ -148,14 +153,46 @@ class TransferFunctionDerivation:
     F: sp.ImmutableMatrix
     C: sp.ImmutableMatrix
     A: sp.ImmutableMatrix
-    adjugate_F: sp.ImmutableMatrix
-    det: sp.Expr
-    numerator: sp.Expr
-    reduced_numerator: sp.Expr
-    reduced_denominator: sp.Expr
     checks: Mapping[str, bool]
     _ring_num: object = field(default=None, repr=False, compare=False)
     _ring_det: object = field(default=None, repr=False, compare=False)
+    _ring_adjugate_F: object = field(default=None, repr=False, compare=False)
+    _ring_reduced: tuple = field(default=(None, None), repr=False, compare=False)
+
+    @functools.cached_property
+    def adjugate_F(self) -> sp.ImmutableMatrix:
+        return sp.ImmutableMatrix(self._ring_adjugate_F.to_Matrix())
+
+    @functools.cached_property
+    def det(self) -> sp.Expr:
+        return _as_expr(self._ring_det)
+
+    @functools.cached_property
+    def numerator(self) -> sp.Expr:
+        return _as_expr(self._ring_num)
+
+    @functools.cached_property
+    def reduced_numerator(self) -> sp.Expr:
+        # g = 1 (checked) makes the reduced pair (num, det) itself: the same expressions
+        red = self._ring_reduced[0]
+        return self.numerator if red == self._ring_num else _as_expr(red)
+
+    @functools.cached_property
+    def reduced_denominator(self) -> sp.Expr:
+        red = self._ring_reduced[1]
+        return self.det if red == self._ring_det else _as_expr(red)
+
+    def numerator_equals(self, expr) -> bool:
+        """``zero_difference(self.numerator, expr)``, decided in the ring without making the
+        numerator's expression (it falls back to that where ``expr`` is no polynomial)."""
+        expr = sp.sympify(expr)
+        p = self._ring_num
+        gens = tuple(sorted(set(p.ring.symbols) | expr.free_symbols, key=sp.default_sort_key))
+        ring = _ring_over_q(gens)
+        b = _in_ring(ring, expr)
+        if b is None:
+            return zero_difference(self.numerator, expr)
+        return p.set_ring(ring) == b
 
     @property
     def P(self) -> sp.Expr:
@@ -258,8 +295,6 @@ def derive_transfer_function(n: int) -> TransferFunctionDerivation:
     num = (dC * xnum).to_list()[0][0]                # C adj(A) F
     g = num.gcd(det)
     red_num, red_den = num.exquo(g), det.exquo(g)    # the sp.cancel step, in the ring
-    to = _as_expr
-    num_expr, det_expr = to(num), to(det)
     checks = MappingProxyType({
         "back_substitution": residual.is_zero_matrix,
         "det_nonzero": det != 0,
@@ -270,12 +305,8 @@ def derive_transfer_function(n: int) -> TransferFunctionDerivation:
         n=n, symbols=sym,
         M=sp.ImmutableMatrix(M), K=sp.ImmutableMatrix(K), F=sp.ImmutableMatrix(F),
         C=sp.ImmutableMatrix(C), A=sp.ImmutableMatrix(A),
-        adjugate_F=sp.ImmutableMatrix(xnum.to_Matrix()),
-        det=det_expr, numerator=num_expr,
-        # g = 1 (checked above) makes the reduced pair (num, det) itself: reuse the expressions
-        reduced_numerator=num_expr if red_num == num else to(red_num),
-        reduced_denominator=det_expr if red_den == det else to(red_den),
-        checks=checks, _ring_num=num, _ring_det=det,
+        checks=checks, _ring_num=num, _ring_det=det, _ring_adjugate_F=xnum,
+        _ring_reduced=(red_num, red_den),
     )
 
 

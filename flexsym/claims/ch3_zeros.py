@@ -122,7 +122,7 @@ def _prove_printed(n: int) -> tuple[tuple[str, bool], ...]:
     res = {
         "numerator_3_8": (zero_difference(a, printed.an(n))
                           and zero_difference(d.det, lam * printed.dn(n))),
-        "recursion_3_13": zero_difference(nxt.numerator, printed.recursion(n, a)),
+        "recursion_3_13": nxt.numerator_equals(printed.recursion(n, a)),
         "reversed_3_15": zero_difference(lam**n * Psi.subs(s.alpha, 1 / lam), a),
     }
     return tuple(res.items())
@@ -158,8 +158,7 @@ def _prove_wrong(n: int) -> tuple[tuple[str, bool], ...]:
         printed.reversed_form(n, exponent=n)[0].subs(s.alpha, 1 / lam), a)
     res["reversed_plus_sign"] = zero_difference(
         printed.reversed_form(n, sign=+1)[0].subs(s.alpha, 1 / lam), a)
-    res["recursion_gain_K_n"] = zero_difference(
-        nxt.numerator, printed.recursion(n, a, gain_index=n))
+    res["recursion_gain_K_n"] = nxt.numerator_equals(printed.recursion(n, a, gain_index=n))
     res["collocated_sum_numerator"] = _monic_equal(
         d.numerator_at({p: 0 for p in s.phi}), sum(lam + w**2 for w in s.omega), lam)
     return tuple(res.items())
