@@ -187,7 +187,10 @@ def test_grouped_claims_form_one_task_in_first_position():
     claims = [mk("a"), mk("b", "g"), mk("c"), mk("d", "g"), mk("e", "h")]
     assert reg._tasks(claims) == [["a"], ["b", "d"], ["c"], ["e"]]
     groups = [t for t in reg._tasks(list(reg.load_all().values())) if len(t) > 1]
-    assert ["ch3.eq3.8", "ch3.eq3.13", "ch3.eq3.15", "ch3.an_coefficients"] in groups
+    # the claims that use derive_modes / derive_model_matrices / the symbolic a_n: one task
+    assert ["ch2.eq2.18", "ch2.eq2.17", "ch2.orthogonality", "ch2.normalisation", "ch2.eq2.21.Phi",
+            "ch2.eq2.20", "ch3.eq3.8", "ch3.eq3.13", "ch3.eq3.15", "ch3.an_coefficients",
+            "ch3.sumK_near_zero"] in groups
 
 
 def test_jobs_share_the_pool_and_come_back_in_order():

@@ -275,13 +275,19 @@ def _signed(t: str) -> str:
     return " " + t if t.lstrip().startswith("-") else " + " + t
 
 
+SYMBOLIC_MODES = "derive_modes and the symbolic a_n"
+"""The group of the claims that use :func:`derive_modes` or :func:`derive_model_matrices` (these
+ones, the numerator identities of §3.1.1 and ``ch3.sumK_near_zero``): one worker derives them once."""
+
+
 def _modes_check(key: str) -> bool:
     return bool(derive_modes().checks[key])
 
 
 @claim("ch2.eq2.18", chapter=CH, source="§2.1.1, eqs. (2.16)–(2.18)",
        statement="The clamped-free eigenproblem φ'''' = k⁴φ with (2.4) has the characteristic "
-                 "equation cos kL cosh kL + 1 = 0")
+                 "equation cos kL cosh kL + 1 = 0",
+       group=SYMBOLIC_MODES)
 def check_characteristic(ctx):
     import sympy as sp
 
@@ -298,7 +304,8 @@ def check_characteristic(ctx):
 
 @claim("ch2.eq2.17", chapter=CH, source="§2.1.1, eq. (2.17)",
        statement="The mode shapes are φ_i = cosh k_ix − cos k_ix − σ_i(sinh k_ix − sin k_ix), "
-                 "σ_i = (cosh k_iL + cos k_iL)/(sinh k_iL + sin k_iL)")
+                 "σ_i = (cosh k_iL + cos k_iL)/(sinh k_iL + sin k_iL)",
+       group=SYMBOLIC_MODES)
 def check_mode_shape(ctx):
     import sympy as sp
 
@@ -323,7 +330,8 @@ def _with_mode_figure(ctx, out: Outcome) -> Outcome:
 
 
 @claim("ch2.orthogonality", chapter=CH, source="§2.1.1, text before (2.16)",
-       statement="{φ_i} is a set of orthogonal mode shapes")
+       statement="{φ_i} is a set of orthogonal mode shapes",
+       group=SYMBOLIC_MODES)
 def check_orthogonality(ctx):
     ok = _modes_check("orthogonality ∫φ_iφ_j = 0 (i≠j)")
     # independent numeric confirmation at 30 digits for i, j <= 4
@@ -343,7 +351,8 @@ def check_orthogonality(ctx):
 
 @claim("ch2.normalisation", chapter=CH, source="§2.1.1, (2.20)–(2.21) (unit diagonal of M)",
        statement="The mode shapes (2.17) are normalised so that (1/L)∫_0^L φ_i² dx = 1, "
-                 "as the unit diagonal of M in (2.20) requires")
+                 "as the unit diagonal of M in (2.20) requires",
+       group=SYMBOLIC_MODES)
 def check_normalisation(ctx):
     ok = _modes_check("(1/L)∫φ² dx = 1 on roots of (2.18)")
     return Outcome(verdict(ok), "1 (implied by M_ii = 1)", "1 (exact, on the roots of (2.18))",
@@ -352,7 +361,8 @@ def check_normalisation(ctx):
 
 @claim("ch2.eq2.21.Phi", chapter=CH, source="(2.21) and proof of Theorem 3.1",
        statement="Φ_i = (1/L)∫φ_i dx = 2(cosh k_iL + cos k_iL)/(k_iL(sinh k_iL + sin k_iL)) "
-                 "and is positive for all i")
+                 "and is positive for all i",
+       group=SYMBOLIC_MODES)
 def check_Phi(ctx):
     from ..modes import zero_on_roots
 
@@ -447,7 +457,8 @@ def _asymptotic_rows(leading, s):
 
 @claim("ch2.eq2.20", chapter=CH, source="§2.1.1, eqs. (2.19)–(2.21)",
        statement="With uniform ρ, EI and ω_i = k_i²(EI/ρ)^{1/2}, the model is Mθ̈ + Kθ = Ff with "
-                 "M = [[1, Φᵀ], [Φ, I]], K = diag(0, ω_i²), F = (1, 0, …)ᵀ")
+                 "M = [[1, Φᵀ], [Φ, I]], K = diag(0, ω_i²), F = (1, 0, …)ᵀ",
+       group=SYMBOLIC_MODES)
 def check_model_matrices(ctx):
     import sympy as sp
 

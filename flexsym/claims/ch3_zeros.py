@@ -72,6 +72,7 @@ from ..thesis import printed
 from ..thesis.printed import K1_BOUND
 from ..zeros import gain_sum, poles, zeros
 from . import Finding, Outcome, Verdict, claim
+from .ch2 import SYMBOLIC_MODES
 from .compare import interval, number, verdict
 
 __all__ = ["prove_printed_identities", "prove_wrong_identities", "numerator_findings"]
@@ -336,7 +337,7 @@ _NUM_IDS = {
 def _numerator_claim(cid: str):
     source, statement, keys = _NUM_IDS[cid]
 
-    @claim(cid, chapter=CH, source=source, statement=statement, group="numerator identities")
+    @claim(cid, chapter=CH, source=source, statement=statement, group=SYMBOLIC_MODES)
     def check(ctx):
         from ..numerator import derive_transfer_function
 
@@ -642,7 +643,7 @@ def check_nmp_trend(ctx):
 
 
 @claim("ch3.sumK_near_zero", chapter=CH, source="§3.1.1, text after Theorem 3.1",
-       statement="Near x = 0, Σ K_i ~ Σ k_i²Φ_i x², which increases with n")
+       statement="Near x = 0, Σ K_i ~ Σ k_i²Φ_i x², which increases with n", group=SYMBOLIC_MODES)
 def check_sumK_expansion(ctx):
     import sympy as sp
 
