@@ -199,6 +199,15 @@ print(f"stable optimum λ = {rp.lam:.5f} (printed 2.34 is n₁ repeated); "
 # `minimax_design` runs the parametrization search from seeded random starts and returns
 # the first certified stable equalizer.  For comparison, the direct method from 30
 # seeded random starts: how often does it find the stable optimum?
+#
+# The count of converged direct runs varies from run to run (5, 6 or 7 in repeated runs on
+# the 2-core machine), with the same starts and bit-identical residuals: scipy's MINPACK
+# (`least_squares(method="lm")`, scipy 1.17) returns steps that differ in the last bits
+# depending on where in memory its work arrays lie (measured: the same call repeated in one
+# process gave two different results; moving the residual array by 16 bytes changed the
+# step), and from these ill-conditioned starts (Jacobian condition numbers ~10¹³) a last
+# bit decides whether a run converges.  Nothing below depends on the count; the designs of
+# the claims converge the same way in every run.
 
 # %%
 t0 = time.perf_counter()
