@@ -527,15 +527,21 @@ def test_second_order_margins_closed_form(a, K):
 
 
 @given(st.integers(1, 6), st.integers(1, 6), st.integers(1, 6), st.floats(0.05, 0.9))
+@example(1, 2, 3, 0.1)   # K = 6 = abc: |L(0)| = 1, found by Hypothesis
 def test_third_order_margins_against_python_control_and_a_scan(a, b, c, frac):
     """L = K/((s+a)(s+b)(s+c)) with K a fraction of the Routh limit: the gain margin is
     (e₁e₂ − e₃)/K exactly, python-control's gm, pm, sm and a 10⁴-point scan of |T| and of
-    the delay margin agree with the certified enclosures."""
+    the delay margin agree with the certified enclosures.  Where K = abc, |L(0)| = 1 (a gain
+    crossover at ω = 0, which ``margins`` refuses with a CertificationError, and only then)."""
     e1, e2, e3 = a + b + c, a * b + b * c + c * a, a * b * c
     K = frac * (e1 * e2 - e3)
     den = np.polymul(np.polymul([1, a], [1, b]), [1, c])
     L = control.tf([K], den)
-    m = margins(L)
+    try:
+        m = margins(L)
+    except CertificationError as exc:
+        assert "|L(0)| = 1" in str(exc) and abs(K / e3 - 1) < 1e-9, exc
+        return
     assert m.gain_margin_upper.contains((e1 * e2 - e3) / K, 1e-12)
     gm, pm, sm, *_ = control.stability_margins(L)
     assert m.gain_margin.contains(gm, 1e-9)
