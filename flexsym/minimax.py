@@ -763,6 +763,32 @@ def _conv(*ps) -> np.ndarray:
     return out
 
 
+def _polymul_by(F):
+    """``p ↦ polymul(F, p)`` bit for bit, ``F``'s own step of the product formed once.
+
+    ``polymul`` convolves the running product, stripped, with each validated factor: here
+    ``convolve([1.], F)`` once, then per call the finiteness check and the convolution with
+    ``p`` stripped (anything but a non-empty 1-D array goes to ``polymul`` itself).
+    """
+    Fs = _stripped(np.convolve(np.ones(1), as_poly(F)))
+
+    def mul(p):
+        a = np.asarray(p, dtype=float)
+        if a.ndim != 1 or a.size == 0:
+            return polymul(F, p)
+        _finite(a)
+        return np.convolve(Fs, _stripped(a))
+
+    return mul
+
+
+def _polyadd2(P, Q) -> np.ndarray:
+    """``polyadd(P, Q)`` bit for bit for non-empty 1-D float arrays, without validating each
+    summand twice (the same ``np.polyadd`` calls on the same stripped values)."""
+    _finite(P, Q)
+    return as_poly(np.polyadd(np.polyadd(np.zeros(1), _stripped(P)), _stripped(Q)))
+
+
 def _finite(*ps) -> None:
     """The ValueError :func:`~flexsym.polynomials.as_poly` raises for a non-finite polynomial."""
     for p in ps:
@@ -1065,10 +1091,14 @@ def minimax_direct(num, den, weights: Weights, x0, *, max_nfev: int = 4000,
 
     AA, BB = polymul(A, adjoint(A)), polymul(B, adjoint(B))  # constant factors, formed once
     A_pts, B_pts = np.polyval(A, pts), np.polyval(B, pts)
+    by_C1, by_C2 = _polymul_by(C1), _polymul_by(C2)
+
+    def closed_loop(theta, xi):   # χ = C₁θ + C₂ξ: polyadd(polymul(C1, θ), polymul(C2, ξ)), bit for bit
+        return _polyadd2(by_C1(theta), by_C2(xi))
 
     def fun(x):
         theta, xi = parts(x)
-        chi = polyadd(polymul(C1, theta), polymul(C2, xi))
+        chi = closed_loop(theta, xi)
         if equations == "coefficients":   # (3.23) coefficient by coefficient, unscaled
             # polyadd(polymul(AA, θ, θ*), polymul(BB, ξ, ξ*)) − λ² polymul(χ, χ*), bit for bit
             theta, xi = as_poly(theta), as_poly(xi)
@@ -1082,7 +1112,7 @@ def minimax_direct(num, den, weights: Weights, x0, *, max_nfev: int = 4000,
         polys = []
         for x in X:
             theta, xi = parts(x)
-            polys += [polyadd(polymul(C1, theta), polymul(C2, xi)), theta, xi]
+            polys += [closed_loop(theta, xi), theta, xi]
         Y = _polyvals(polys, pts).reshape(len(X), 3, pts.size)
         lam2 = np.array([[x[-1] ** 2] for x in X])
         return _direct_values(A_pts, B_pts, Y[:, 1], Y[:, 2], Y[:, 0]) / lam2 - 1.0

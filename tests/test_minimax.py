@@ -442,3 +442,28 @@ def test_coefficient_equations_are_not_batched():
     _fun, batch = _captured_residuals(minimax_parametrized, num, den, w, np.r_[np.ones(7), 0.3],
                                       max_nfev=2, equations="coefficients")
     assert batch is None
+
+
+_signed = st.lists(st.sampled_from([0.0, -0.0, 1.0, -2.5, 1e-300, 3e300, -7.0]) | st.floats(-1e3, 1e3),
+                   min_size=1, max_size=8)
+
+
+@given(_signed, _signed, _signed)
+@example([0.0, -0.0, 2.0], [-0.0, 1.0], [3e300, 3e300])   # stripped zeros, overflow to inf
+def test_fast_products_and_sums_are_polymul_and_polyadd(F, p, q):
+    """The direct method's χ = C₁θ + C₂ξ by ``_polymul_by``/``_polyadd2`` is
+    ``polyadd(polymul(C1, θ), polymul(C2, ξ))`` bit for bit (signs of zero included), and
+    raises where that raises (a product or sum that overflows)."""
+    from flexsym.minimax import _polyadd2, _polymul_by
+    from flexsym.polynomials import polyadd, polymul
+
+    F, p, q = (np.array(v, dtype=float) for v in (F, p, q))
+    with np.errstate(all="ignore"):
+        try:
+            ref = polyadd(polymul(F, p), polymul(q, p))
+        except ValueError:
+            with pytest.raises(ValueError):
+                _polyadd2(_polymul_by(F)(p), _polymul_by(q)(p))
+            return
+        got = _polyadd2(_polymul_by(F)(p), _polymul_by(q)(p))
+    assert got.tobytes() == ref.tobytes()
