@@ -871,6 +871,14 @@ def _solve(fun, x0, max_nfev, batch=None):
                              gtol=1e-15, max_nfev=max_nfev, **extra)
 
 
+def _batched(equations: str, pts) -> bool:
+    """Whether a solver's Jacobians are evaluated in one batch: for the residuals at points
+    (the "coefficients" ones are convolutions, row by row anyway), and at two or more points —
+    with one, the rows would become the arrays' inner loops, whose strides change NumPy's
+    complex arithmetic in the last bit (see :func:`_polyvals`)."""
+    return equations == "points" and np.size(pts) > 1
+
+
 def _finite_or(r, value):
     return np.where(np.isfinite(r), r, value)
 
@@ -980,7 +988,7 @@ def minimax_parametrized(num, den, weights: Weights, x0, *, form: str = "remark2
         lam2 = np.array([[x[-1] ** 2] for x in X])
         return _Z_at_values(*at_pts, Y[:, 1], Y[:, 2], Y[:, 0]) / lam2 - 1.0
 
-    sol = _solve(fun, x0, max_nfev, batch=None if equations == "coefficients" else batch)
+    sol = _solve(fun, x0, max_nfev, batch=batch if _batched(equations, pts) else None)
     sigma, rho, _ = unpack(sol.x)
     return _finish(Psi, Phi, weights, sigma, rho, sol.x[-1], f"parametrization ({form})", sol)
 
@@ -1117,7 +1125,7 @@ def minimax_direct(num, den, weights: Weights, x0, *, max_nfev: int = 4000,
         lam2 = np.array([[x[-1] ** 2] for x in X])
         return _direct_values(A_pts, B_pts, Y[:, 1], Y[:, 2], Y[:, 0]) / lam2 - 1.0
 
-    sol = _solve(fun, x0, max_nfev, batch=None if equations == "coefficients" else batch)
+    sol = _solve(fun, x0, max_nfev, batch=batch if _batched(equations, pts) else None)
     theta, xi = parts(sol.x)
     sigma = polymul(Psi_m, b1p, theta)
     rho = polymul(Phi_m, b2p, xi)
@@ -1537,7 +1545,7 @@ def _lm(G: _General, x0, pts, max_nfev: int):
     from scipy.optimize import least_squares
 
     fun, batch = _lm_residuals(G, pts)
-    extra = {"workers": _BatchMap(batch)} if _has_workers() else {}
+    extra = {"workers": _BatchMap(batch)} if _has_workers() and _batched("points", pts) else {}
     return least_squares(fun, np.asarray(x0, float), method="lm", xtol=1e-15, ftol=1e-15,
                          gtol=1e-15, max_nfev=max_nfev, **extra)
 
