@@ -845,16 +845,33 @@ class _BatchMap:
     """A ``workers`` map for ``least_squares``'s finite differences that evaluates the
     residual at all the points of a Jacobian at once.
 
-    ``batch(X)`` returns the residuals of the rows of ``X``, each bit for bit the residual
-    function's value at that row (the solvers' ``fun``, which the map is handed wrapped and
-    does not call), so the iterates are those of the sequential differences.
+    ``batch(X)`` returns the residuals of the rows of ``X``, each bit for bit the value of
+    the function the map is handed (the solver's residual, wrapped by scipy), so the
+    iterates are those of the sequential differences.  The first call checks that on its
+    first row against the function itself; should they differ (a scipy that maps something
+    else), the map warns and evaluates row by row from then on.
     """
 
     def __init__(self, batch):
         self.batch = batch
+        self.checked = False
 
-    def __call__(self, _fun, xs):
-        return list(self.batch(np.array(list(xs), dtype=float)))
+    def __call__(self, fun, xs):
+        X = np.array(list(xs), dtype=float)
+        if self.batch is None:
+            return [fun(x) for x in X]
+        out = self.batch(X)
+        if not self.checked:
+            self.checked = True
+            if np.asarray(fun(X[0]), dtype=float).tobytes() != out[0].tobytes():
+                import warnings
+
+                warnings.warn("flexsym.minimax: the batched finite differences disagree with "
+                              "the residual; evaluating them one by one", RuntimeWarning,
+                              stacklevel=2)
+                self.batch = None
+                return [fun(x) for x in X]
+        return list(out)
 
 
 def _solve(fun, x0, max_nfev, batch=None):

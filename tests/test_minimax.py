@@ -467,3 +467,22 @@ def test_fast_products_and_sums_are_polymul_and_polyadd(F, p, q):
             return
         got = _polyadd2(_polymul_by(F)(p), _polymul_by(q)(p))
     assert got.tobytes() == ref.tobytes()
+
+
+def test_batch_map_checks_itself_against_the_residual():
+    """The workers map checks its first batch against the function scipy hands it: a batch
+    that disagrees is dropped with a warning and the rows are evaluated one by one."""
+    from flexsym.minimax import _BatchMap
+
+    def fun(x):
+        return np.array([x[0] ** 2, x.sum()])
+
+    good = _BatchMap(lambda X: np.stack([X[:, 0] ** 2, X.sum(axis=1)], axis=1))
+    X = [np.array([1.5, 2.0]), np.array([-3.0, 0.25])]
+    assert [r.tolist() for r in good(fun, iter(X))] == [fun(x).tolist() for x in X]
+    assert good.batch is not None and good.checked
+    bad = _BatchMap(lambda X: np.zeros((len(X), 2)))
+    with pytest.warns(RuntimeWarning, match="one by one"):
+        rows = bad(fun, iter(X))
+    assert [r.tolist() for r in rows] == [fun(x).tolist() for x in X] and bad.batch is None
+    assert [r.tolist() for r in bad(fun, iter(X))] == [fun(x).tolist() for x in X]
