@@ -874,18 +874,25 @@ class _BatchMap:
         return list(out)
 
 
-def _solve(fun, x0, max_nfev, batch=None):
-    """Levenberg–Marquardt (MINPACK through scipy) on ``fun``; ``batch`` (rows of a 2-D array
-    ↦ their residuals, bit for bit ``fun``'s) evaluates each finite-difference Jacobian."""
+def _least_squares(fun, x0, max_nfev, batch=None):
+    """Levenberg–Marquardt (MINPACK through scipy) as every solver here runs it; ``batch``
+    (rows of a 2-D array ↦ their residuals, bit for bit ``fun``'s) evaluates each
+    finite-difference Jacobian (:class:`_BatchMap`, where scipy takes a ``workers`` map)."""
     from scipy.optimize import least_squares
 
-    extra = {"workers": _BatchMap(lambda X: _finite_or(batch(X), 1e6))} \
-        if batch is not None and _has_workers() else {}
+    extra = {"workers": _BatchMap(batch)} if batch is not None and _has_workers() else {}
+    return least_squares(fun, np.asarray(x0, float), method="lm", xtol=1e-15, ftol=1e-15,
+                         gtol=1e-15, max_nfev=max_nfev, **extra)
+
+
+def _solve(fun, x0, max_nfev, batch=None):
+    """:func:`_least_squares` with non-finite residuals replaced by 1e6 and floating-point
+    warnings ignored (the parametrization's and the direct method's residuals)."""
     with np.errstate(all="ignore"):
         def safe(x):
             return _finite_or(fun(x), 1e6)
-        return least_squares(safe, np.asarray(x0, float), method="lm", xtol=1e-15, ftol=1e-15,
-                             gtol=1e-15, max_nfev=max_nfev, **extra)
+        return _least_squares(safe, x0, max_nfev,
+                              None if batch is None else lambda X: _finite_or(batch(X), 1e6))
 
 
 def _batched(equations: str, pts) -> bool:
@@ -1559,12 +1566,21 @@ def _stable_roots(r, N: int) -> np.ndarray | None:
 
 def _lm(G: _General, x0, pts, max_nfev: int):
     """Levenberg–Marquardt on (Z(jω_k) − λ²)/(Z(jω_k) + λ²) = 0, unknowns (χ parameters, log λ²)."""
-    from scipy.optimize import least_squares
-
     fun, batch = _lm_residuals(G, pts)
-    extra = {"workers": _BatchMap(batch)} if _has_workers() and _batched("points", pts) else {}
-    return least_squares(fun, np.asarray(x0, float), method="lm", xtol=1e-15, ftol=1e-15,
-                         gtol=1e-15, max_nfev=max_nfev, **extra)
+    return _least_squares(fun, x0, max_nfev, batch if _batched("points", pts) else None)
+
+
+def _lm_lam2(x):
+    """λ² of the general method's unknowns (log λ² last, clipped against overflow)."""
+    return np.exp(np.clip(x[-1], -600.0, 600.0))
+
+
+def _lm_ratio(n1, n2, sv, rv, cv, l2):
+    """(Z − λ²)/(Z + λ²), Z = (n₁|σ|² + n₂|ρ|²)/|χ|², from the values of σ, ρ, χ (rows: one
+    per unknown vector); 1 where it is not finite."""
+    Z = (n1 * np.abs(sv) ** 2 + n2 * np.abs(rv) ** 2) / np.abs(cv) ** 2
+    r = (Z - l2) / (Z + l2)
+    return np.where(np.isfinite(r), r, 1.0)
 
 
 def _lm_residuals(G: _General, pts):
@@ -1578,13 +1594,10 @@ def _lm_residuals(G: _General, pts):
             try:
                 chi = _chi_from(x[:-1], N)
                 sig, rho = G.dioph(chi)
-                Z = (n1 * np.abs(np.polyval(sig, pts)) ** 2 + n2 * np.abs(np.polyval(rho, pts)) ** 2) \
-                    / np.abs(np.polyval(chi, pts)) ** 2
             except (ValueError, np.linalg.LinAlgError, FloatingPointError):
                 return np.ones(pts.size)
-            l2 = np.exp(np.clip(x[-1], -600.0, 600.0))
-            r = (Z - l2) / (Z + l2)
-        return np.where(np.isfinite(r), r, 1.0)
+            return _lm_ratio(n1, n2, np.polyval(sig, pts), np.polyval(rho, pts),
+                             np.polyval(chi, pts), _lm_lam2(x))
 
     def batch(X):
         out = np.ones((len(X), pts.size))
@@ -1600,10 +1613,8 @@ def _lm_residuals(G: _General, pts):
                 polys += [sig, rho, chi]
             if rows:
                 Y = _polyvals(polys, pts).reshape(len(rows), 3, pts.size)
-                Z = (n1 * np.abs(Y[:, 0]) ** 2 + n2 * np.abs(Y[:, 1]) ** 2) / np.abs(Y[:, 2]) ** 2
-                l2 = np.array([[np.exp(np.clip(X[i][-1], -600.0, 600.0))] for i in rows])
-                r = (Z - l2) / (Z + l2)
-                out[rows] = np.where(np.isfinite(r), r, 1.0)
+                l2 = np.array([[_lm_lam2(X[i])] for i in rows])
+                out[rows] = _lm_ratio(n1, n2, Y[:, 0], Y[:, 1], Y[:, 2], l2)
         return out
 
     return fun, batch
